@@ -1,0 +1,38 @@
+# iwm-inerter: `make book` builds the book, `make test` runs the tests.
+# Both create .venv from the pinned requirements.txt first if needed.
+
+# Python used to create the venv: python3.11 if present, else python3.
+PYTHON ?= $(shell command -v python3.11 2>/dev/null || command -v python3)
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+
+PYTEST_ARGS ?=
+BOOK_CMD    ?= $(BIN)/jupyter-book build -W -n --keep-going .
+
+.PHONY: all venv test book bench clean
+
+all: test book
+
+venv: $(STAMP)
+
+$(STAMP): requirements.txt pyproject.toml
+	@test -n "$(PYTHON)" || { echo "error: no python3.11 or python3 found; run make PYTHON=/path/to/python3.11" >&2; exit 1; }
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install -r requirements.txt
+	$(BIN)/pip install --no-deps -e .
+	touch $@
+
+test: $(STAMP)
+	$(BIN)/python -m pytest $(PYTEST_ARGS)
+
+book: $(STAMP)
+	$(BOOK_CMD)
+	@test -f _build/html/index.html || { echo "error: _build/html/index.html was not built" >&2; exit 1; }
+	@echo "Book built: _build/html/index.html"
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/bench_indices.py
+
+clean:
+	rm -rf _build

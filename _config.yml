@@ -1,0 +1,59 @@
+# Jupyter Book 1 configuration for iwm-inerter.
+# Notebooks are executed beforehand (papermill), never by the book build,
+# and everything must build offline with `jupyter-book build -W -n --keep-going .`.
+
+title: "iwm-inerter: inerter-integrated absorbers for an in-wheel motor"
+author: "iwm-inerter contributors"
+copyright: "2024"
+logo: ""
+
+# Build only the files listed in _toc.yml, and keep stray files (caches,
+# scratch outputs, the venv, the library and test sources) out of the build.
+only_build_toc_files: true
+exclude_patterns:
+  - "**/.*"
+  - ".*"
+  - ".venv"
+  - ".pytest_cache"
+  - "_build"
+  - "**/.ipynb_checkpoints"
+  - "results"
+  - "benchmarks"
+  - "tests"
+  - "iwmlib"
+  - "README.md"
+  - "build"
+  - "*.egg-info"
+
+execute:
+  execute_notebooks: "off"
+
+parse:
+  myst_enable_extensions:
+    - dollarmath
+    - amsmath
+    - colon_fence
+
+html:
+  use_edit_page_button: false
+  use_repository_button: false
+  use_issues_button: false
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: classic
+  binderhub_url: ""
+  jupyterhub_url: ""
+  colab_url: ""
+  deepnote_url: ""
+  thebe: false
+
+# No repository links: leave the URL empty rather than a placeholder.
+repository:
+  url: ""
+  path_to_book: ""
+  branch: main
+
+sphinx:
+  config:
+    suppress_warnings: []

@@ -1,0 +1,3 @@
+# Table of contents (Jupyter Book 1). Chapters are added below `root` as they are written.
+format: jb-book
+root: book/intro

@@ -1,0 +1,417 @@
+"""Fast evaluation of J1, J3, Jm (and Jm,H2) for many designs at once.
+
+This is the optimiser's inner loop, and a second method, independent of the
+state-space/Lyapunov path of :mod:`iwmlib.indices`:
+
+1. Each output is a rational function N(s)/D(s) of the road velocity. The
+   vehicle part of N and D is precomputed once, exactly
+   (:func:`iwmlib.exact.multilinear_transfer_polynomials`); each design's
+   networks enter through their admittance polynomials, so building N and D
+   for a batch is a handful of vectorised polynomial products.
+2. H2 norms: ||N/D||_2^2 = x_{n-1}/d_n where X solves the linear
+   "spectral split" N(s)N(-s) = D(s)X(-s) + D(-s)X(s) (the method behind
+   the classical integral tables of James, Nichols & Phillips 1947), one
+   batched n x n solve per design after scaling s to the design's natural
+   frequency.
+3. Jm: the paper's 1571-point sum of |N/D|^2, with the real and imaginary
+   parts of N(j w) and D(j w) evaluated for the whole batch by one matrix
+   product with a fixed Vandermonde matrix in x = (w / w_max)^2.
+4. Stability: a vectorised Routh test of D. A design it cannot certify, or
+   whose result is not finite, is recomputed by the exact state-space path
+   (which returns ``inf`` with a warning if it is truly unstable).
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+from typing import Mapping
+
+import numpy as np
+
+from . import polynomials as poly
+from .exact import multilinear_transfer_polynomials
+from .indices import jm_grid, jm_step, state_space_indices
+from .model import SLOTS, Design, LumpedModel, iwm_model
+from .networks import LAYOUTS, Absorber, Network, rational, symbols
+from .parameters import Road
+
+__all__ = ["BatchIndices", "BatchEvaluator", "h2_squared", "routh_stable"]
+
+
+@dataclass(frozen=True)
+class BatchIndices:
+    """Indices of a batch of designs (arrays of shape (N,)).
+
+    Attributes
+    ----------
+    J1 : ndarray
+        Body acceleration [m/s^2].
+    J3 : ndarray
+        Tyre load [N].
+    Jm : ndarray or None
+        Gap deformation, Eq. 6 [m]; None for a model without a motor.
+    Jm_H2 : ndarray or None
+        Full-band gap deformation, Eq. A9 [m], if requested.
+    """
+
+    J1: np.ndarray
+    J3: np.ndarray
+    Jm: np.ndarray | None
+    Jm_H2: np.ndarray | None = None
+
+
+def routh_stable(den: np.ndarray) -> np.ndarray:
+    """True where every root of ``den`` has negative real part.
+
+    Parameters
+    ----------
+    den : ndarray, shape (N, n+1)
+        Ascending coefficients with a non-zero leading coefficient.
+
+    Notes
+    -----
+    The first column of the Routh array must be positive. A pivot that is
+    not clearly positive gives False, so a borderline design is sent to the
+    exact path rather than trusted.
+    """
+    d = den[..., ::-1] * np.sign(den[..., -1:])  # descending, leading > 0
+    d = d / np.abs(d).max(axis=-1, keepdims=True)
+    n = d.shape[-1] - 1
+    width = n // 2 + 1
+    r0 = np.zeros(d.shape[:-1] + (width,))
+    r1 = np.zeros(d.shape[:-1] + (width,))
+    r0[..., : d[..., 0::2].shape[-1]] = d[..., 0::2]
+    r1[..., : d[..., 1::2].shape[-1]] = d[..., 1::2]
+    ok = r0[..., 0] > 0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for _ in range(n):
+            pivot = r1[..., 0]
+            ok &= pivot > 1e-14 * np.abs(r0[..., 0])
+            safe = np.where(ok, pivot, 1.0)
+            nxt = np.zeros_like(r0)
+            nxt[..., :-1] = r0[..., 1:] - (r0[..., 0] / safe)[..., None] * r1[..., 1:]
+            r0, r1 = r1, nxt
+    return ok & np.all(np.isfinite(r0), axis=-1)
+
+
+def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
+    """Squared H2 norms (1/2pi) int |num/den|^2 dw for a batch, several outputs.
+
+    Parameters
+    ----------
+    num : ndarray, shape (N, p, m)
+        Ascending numerator coefficients of p outputs, m <= n (strictly proper).
+    den : ndarray, shape (N, n+1)
+        Ascending denominator coefficients (Hurwitz).
+
+    Returns
+    -------
+    ndarray, shape (N, p)
+    """
+    N, n1 = den.shape
+    n = n1 - 1
+    # scale s = w0 * sigma with w0 the geometric mean of the pole magnitudes
+    with np.errstate(divide="ignore", invalid="ignore"):
+        w0 = np.abs(den[:, 0] / den[:, -1]) ** (1.0 / n)
+    w0 = np.where(np.isfinite(w0) & (w0 > 0), w0, 1.0)
+    a = poly.scale(den, w0)
+    bnum = poly.scale(num, w0[:, None])
+    norm = np.abs(a).max(axis=-1)
+    a = a / norm[:, None]
+    bnum = bnum / norm[:, None, None]
+    # matrix: row m (power s^{2m}), column j: 2 (-1)^j a_{2m-j}
+    m_idx = np.arange(n)[:, None]
+    j_idx = np.arange(n)[None, :]
+    k = 2 * m_idx - j_idx
+    valid = (k >= 0) & (k <= n)
+    sign = 2.0 * (-1.0) ** j_idx
+    mat = np.where(valid, sign * a[:, np.clip(k, 0, n)], 0.0)
+    # rhs: coefficients s^{2m} of B(s) B(-s)
+    bb = poly.mul(bnum, poly.mirror(bnum))[..., ::2]  # (N, p, <= n)
+    rhs = np.zeros((N, n, bnum.shape[1]))
+    rhs[:, : bb.shape[-1], :] = np.swapaxes(bb, 1, 2)[:, :n, :]
+    # equilibrate rows, then columns (the unknowns), by powers of two (exact)
+    row = _power_of_two(np.abs(mat).max(axis=2, keepdims=True))
+    mat = mat / row
+    rhs = rhs / row
+    col = _power_of_two(np.abs(mat).max(axis=1, keepdims=True))
+    mat = mat / col
+    y = _refined_solve(mat, rhs)
+    x = y / np.swapaxes(col, 1, 2)
+    return x[:, n - 1, :] / a[:, n, None] * w0[:, None]
+
+
+def _power_of_two(x: np.ndarray) -> np.ndarray:
+    """Nearest power of two to each positive entry (1 for zeros)."""
+    with np.errstate(divide="ignore"):
+        return np.where(x > 0, np.exp2(np.round(np.log2(np.where(x > 0, x, 1.0)))), 1.0)
+
+
+def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> np.ndarray:
+    """Batched LU solve with iterative refinement in extended precision.
+
+    The residual rhs - mat @ x is formed in ``numpy.longdouble`` (80-bit on
+    x86), so the solution is accurate to working precision as long as the
+    system's condition number is below about 1/eps of float64, which the
+    ill-conditioned Hurwitz-type systems of stiff vehicles need.
+    """
+    try:
+        x = np.linalg.solve(mat, rhs)
+    except np.linalg.LinAlgError:  # some system is singular: solve one by one
+        x = np.full(rhs.shape, np.nan)
+        for i in range(len(mat)):
+            try:
+                x[i] = np.linalg.solve(mat[i], rhs[i])
+            except np.linalg.LinAlgError:
+                pass
+    ok = np.all(np.isfinite(x), axis=(1, 2))
+    mat, rhs, x_all, x = mat[ok], rhs[ok], x, x[ok]
+    mat_l = mat.astype(np.longdouble)
+    rhs_l = rhs.astype(np.longdouble)
+    for _ in range(steps):
+        residual = rhs_l - np.einsum("nij,njk->nik", mat_l, x.astype(np.longdouble))
+        x = (x.astype(np.longdouble) + np.linalg.solve(mat, residual.astype(float))).astype(float)
+    x_all[ok] = x
+    return x_all
+
+
+class BatchEvaluator:
+    """Evaluate many designs that share their layouts.
+
+    Parameters
+    ----------
+    model : LumpedModel, optional
+        Vehicle model; the five-mass IWM model by default.
+    layouts : mapping of slot to layout name or Network
+        The locations whose element values vary over the batch, e.g.
+        ``{"strut": "III-2"}``.
+    road : Road, optional
+        Speed [m/s] and roughness [m^3/cycle].
+    base : Design, optional
+        Absorbers of the slots not in ``layouts`` (the benchmark dampers by
+        default).
+    jm_omega : ndarray, optional
+        Frequencies of the Jm sum [rad/s]; the paper's grid by default.
+    with_jm_h2 : bool
+        Also compute Jm,H2.
+
+    Examples
+    --------
+    >>> ev = BatchEvaluator(layouts={"strut": "I-1"})
+    >>> ev.parameter_names
+    ('strut.c',)
+    >>> round(float(ev(np.array([[5000.0]])).J1[0]), 5)
+    1.47332
+    """
+
+    def __init__(
+        self,
+        model: LumpedModel | None = None,
+        layouts: Mapping[str, str | Network] | None = None,
+        road: Road | None = None,
+        base: Design | None = None,
+        jm_omega: np.ndarray | None = None,
+        with_jm_h2: bool = False,
+    ) -> None:
+        self.model = model or iwm_model()
+        self.road = road or Road()
+        self.base = base or Design()
+        self.with_jm_h2 = with_jm_h2
+        layouts = dict(layouts or {})
+        for slot in layouts:
+            if slot not in SLOTS:
+                raise ValueError(f"unknown absorber location {slot!r}; known: {', '.join(SLOTS)}")
+            if slot not in self.model.slots:
+                raise ValueError(f"model {self.model.name!r} has no absorber slot {slot!r}")
+        self.layout_names: dict[str, str] = {}
+        self.trees: dict[str, Network] = {}
+        for slot, lay in layouts.items():
+            if isinstance(lay, str):
+                if lay not in LAYOUTS:
+                    raise ValueError(f"unknown layout {lay!r}; known: {', '.join(LAYOUTS)}")
+                self.layout_names[slot], self.trees[slot] = lay, LAYOUTS[lay]
+            else:
+                self.layout_names[slot], self.trees[slot] = "custom", lay
+        self.parameter_names: tuple[str, ...] = tuple(
+            f"{slot}.{sym}" for slot in SLOTS if slot in self.trees for sym in symbols(self.trees[slot])
+        )
+        self._polys = multilinear_transfer_polynomials(self.model)
+        self.has_gap = "gap" in self._polys
+        omega = jm_grid() if jm_omega is None else np.asarray(jm_omega, dtype=float)
+        self._jm_step = jm_step(omega)
+        self._jm_omega = omega
+        self._omega_ref = float(max(omega.max(), 1.0))
+        self._x = (omega / self._omega_ref) ** 2
+        self._sqrt_x = np.sqrt(self._x)[None, :]
+        self._vander_cache: dict[int, np.ndarray] = {}
+
+    #: Designs evaluated together; bounds the memory of the Jm sum and keeps
+    #: the work arrays in cache.
+    chunk_size = 1024
+
+    # ------------------------------------------------------------------
+    def _values_by_slot(self, values) -> tuple[dict[str, dict[str, np.ndarray]], int]:
+        """Validated ``{slot: {symbol: 1-D array}}`` and the batch size."""
+        out: dict[str, dict[str, np.ndarray]] = {}
+        if isinstance(values, Mapping):
+            for slot, tree in self.trees.items():
+                if slot not in values:
+                    raise ValueError(f"missing values for absorber location {slot!r}")
+                out[slot] = dict(values[slot])
+        else:
+            arr = np.asarray(values, dtype=float)
+            if arr.ndim == 1:
+                arr = arr[None, :]
+            if arr.ndim != 2 or arr.shape[1] != len(self.parameter_names):
+                raise ValueError(
+                    f"expected an array of shape (N, {len(self.parameter_names)}) with columns {self.parameter_names}"
+                )
+            for col, name in enumerate(self.parameter_names):
+                slot, sym = name.split(".")
+                out.setdefault(slot, {})[sym] = arr[:, col]
+        for slot, vals in out.items():
+            checked = Absorber(self.layout_names[slot], self.trees[slot], vals).values  # validates
+            out[slot] = {sym: np.atleast_1d(np.asarray(v, dtype=float)) for sym, v in checked.items()}
+        sizes = {len(v) for vals in out.values() for v in vals.values()} - {1}
+        if len(sizes) > 1:
+            raise ValueError(f"element value arrays have different lengths: {sorted(sizes)}")
+        count = sizes.pop() if sizes else 1
+        for vals in out.values():
+            for sym in vals:
+                vals[sym] = np.broadcast_to(vals[sym], (count,))
+        return out, count
+
+    def _network_polys(self, by_slot, count: int):
+        """u_i = s Y_i(s) = P_i / Q_i per slot, ascending coefficients (N, .)."""
+        PQ = {}
+        for slot in self._polys["slots"]:
+            p, q = rational(self.trees[slot], by_slot[slot]) if slot in by_slot else self.base[slot].rational()
+            P = np.concatenate([np.zeros(p.shape[:-1] + (1,)), p], axis=-1)  # s p
+            P, Q = poly.cancel_common_s(P, np.asarray(q, dtype=float))
+            PQ[slot] = (np.broadcast_to(P, (count, P.shape[-1])), np.broadcast_to(Q, (count, Q.shape[-1])))
+        return PQ
+
+    def _combine(self, name: str, PQ) -> np.ndarray:
+        total = None
+        for subset, coeff in zip(self._polys["subsets"], self._polys[name]):
+            term = coeff[None, :]
+            for slot in self._polys["slots"]:
+                P, Q = PQ[slot]
+                term = poly.mul(term, P if slot in subset else Q)
+            total = term if total is None else poly.add(total, term)
+        return total
+
+    def polynomials(self, values) -> dict[str, np.ndarray]:
+        """Ascending coefficients of D(s) and each output's N(s), shape (N, .).
+
+        ``values`` as for :meth:`__call__`. Outputs are from road velocity
+        [m/s] to body acceleration [m/s^2], tyre force [N] and gap [m].
+        """
+        return self._polynomials(*self._values_by_slot(values))
+
+    def _polynomials(self, by_slot, count: int) -> dict[str, np.ndarray]:
+        PQ = self._network_polys(by_slot, count)
+        names = ["den", "acceleration", "tyre_force"] + (["gap"] if self.has_gap else [])
+        out = {name: self._combine(name, PQ) for name in names}
+        den = out["den"]
+        while den.shape[-1] > 1 and not den[:, -1].any():  # structural zeros
+            den = den[:, :-1]
+        out["den"] = den
+        return out
+
+    def __call__(self, values) -> BatchIndices:
+        """Indices of the batch.
+
+        Parameters
+        ----------
+        values : ndarray of shape (N, P) or mapping
+            Either columns in the order of :attr:`parameter_names`, or
+            ``{slot: {symbol: array}}``; stiffness [N/m], damping [N s/m],
+            inertance [kg].
+
+        Returns
+        -------
+        BatchIndices
+            A design the fast path cannot certify as stable is recomputed
+            by the state-space path; one that is truly not asymptotically
+            stable gets ``inf`` (with a ``RuntimeWarning``).
+        """
+        by_slot, count = self._values_by_slot(values)
+        keys = ["J1", "J3"] + (["Jm"] if self.has_gap else []) + (["Jm_H2"] if self.has_gap and self.with_jm_h2 else [])
+        result = {key: np.empty(count) for key in keys}
+        for start in range(0, count, self.chunk_size):
+            rows = slice(start, min(count, start + self.chunk_size))
+            chunk = {slot: {sym: v[rows] for sym, v in vals.items()} for slot, vals in by_slot.items()}
+            for key, arr in self._evaluate_chunk(chunk, rows.stop - rows.start).items():
+                result[key][rows] = arr
+        bad = np.zeros(count, dtype=bool)
+        for key in keys:
+            bad |= ~np.isfinite(result[key])
+        if bad.any():
+            self._exact_fallback(np.flatnonzero(bad), by_slot, result)
+        return BatchIndices(
+            J1=result["J1"], J3=result["J3"], Jm=result.get("Jm"), Jm_H2=result.get("Jm_H2")
+        )
+
+    def _evaluate_chunk(self, by_slot, count: int) -> dict[str, np.ndarray]:
+        polys = self._polynomials(by_slot, count)
+        den = polys["den"]
+        n = den.shape[1] - 1
+        outputs = ["acceleration", "tyre_force"] + (["gap"] if (self.has_gap and self.with_jm_h2) else [])
+        num = np.zeros((count, len(outputs), n))
+        for i, name in enumerate(outputs):
+            c = polys[name][:, :n]
+            num[:, i, : c.shape[-1]] = c
+        with np.errstate(all="ignore"):
+            h2 = h2_squared(num, den)
+            h2[~routh_stable(den) | np.any(h2 <= 0, axis=1)] = np.nan  # -> exact path
+            indices = self.road.h2_scale * np.sqrt(h2)
+        out = {"J1": indices[:, 0], "J3": indices[:, 1]}
+        if self.has_gap:
+            out["Jm"] = self._jm(polys["gap"], den)
+            if self.with_jm_h2:
+                out["Jm_H2"] = indices[:, 2]
+        return out
+
+    def _jm(self, num: np.ndarray, den: np.ndarray) -> np.ndarray:
+        """The paper's Eq. 6 sum for every design of the batch [m].
+
+        N(j w) and D(j w) are evaluated through their even and odd parts,
+        polynomials in x = (w / w_ref)^2 on [0, 1], by one matrix product
+        each with the fixed Vandermonde matrix of the grid.
+        """
+        parts = []
+        for c in (num, den):
+            c = poly.scale(c, self._omega_ref)  # s = w_ref * sigma
+            even = c[:, 0::2] * (-1.0) ** np.arange(c[:, 0::2].shape[-1])
+            odd = c[:, 1::2] * (-1.0) ** np.arange(c[:, 1::2].shape[-1])
+            re = even @ self._vandermonde(even.shape[-1])
+            im = (odd @ self._vandermonde(odd.shape[-1])) * self._sqrt_x if odd.shape[-1] else 0.0
+            parts.append(re * re + im * im)
+        with np.errstate(all="ignore"):
+            total = np.sum(parts[0] / parts[1], axis=1)
+        return np.sqrt(2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step * total)
+
+    def _vandermonde(self, terms: int) -> np.ndarray:
+        if terms not in self._vander_cache:
+            self._vander_cache[terms] = self._x[None, :] ** np.arange(terms)[:, None]
+        return self._vander_cache[terms]
+
+    def _exact_fallback(self, rows: np.ndarray, by_slot, result: dict[str, np.ndarray]) -> None:
+        for r in rows:
+            absorbers = {
+                slot: Absorber(self.layout_names[slot], self.trees[slot], {sym: float(v[r]) for sym, v in vals.items()})
+                for slot, vals in by_slot.items()
+            }
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)
+                res = state_space_indices(self.base.replace(**absorbers), self.model, self.road, self._jm_omega)
+            for key, arr in result.items():
+                arr[r] = getattr(res, key)
+        unstable = int(np.sum(~np.isfinite(result["J1"][rows])))
+        if unstable:
+            warnings.warn(
+                f"{unstable} design(s) not asymptotically stable: indices set to inf", RuntimeWarning, stacklevel=3
+            )

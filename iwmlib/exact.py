@@ -1,0 +1,191 @@
+"""Exact rational polynomial algebra for one-off precomputation.
+
+The dynamic stiffness matrix of a lumped model is
+Z(s; u) = s^2 M + K + sum_i u_i e_i e_i^T, where u_i = s Y_i(s) is the
+network in slot i. Its determinant and cofactors are *multilinear* in the
+u_i (each enters through a rank-one term), so
+
+    det Z(s; u) = sum over subsets S of slots of  a_S(s) prod_{i in S} u_i
+
+with polynomials a_S(s) that depend on the vehicle only. This module
+computes those polynomials once per vehicle in exact rational arithmetic
+(:class:`fractions.Fraction`; every float is a rational number), so that the
+structural zeros (e.g. a transfer function that vanishes at s = 0) are
+exactly zero and can be divided out exactly.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from functools import lru_cache
+from itertools import combinations
+
+import numpy as np
+
+from .model import LumpedModel
+
+__all__ = ["Poly", "multilinear_transfer_polynomials"]
+
+Poly = tuple  # ascending tuple of Fractions
+
+
+def _trim(p: list) -> Poly:
+    while len(p) > 1 and p[-1] == 0:
+        p.pop()
+    return tuple(p)
+
+
+def p_add(a: Poly, b: Poly) -> Poly:
+    out = [Fraction(0)] * max(len(a), len(b))
+    for i, v in enumerate(a):
+        out[i] += v
+    for i, v in enumerate(b):
+        out[i] += v
+    return _trim(out)
+
+
+def p_neg(a: Poly) -> Poly:
+    return tuple(-v for v in a)
+
+
+def p_mul(a: Poly, b: Poly) -> Poly:
+    out = [Fraction(0)] * (len(a) + len(b) - 1)
+    for i, x in enumerate(a):
+        if x:
+            for j, y in enumerate(b):
+                out[i + j] += x * y
+    return _trim(out)
+
+
+def p_scale(a: Poly, f: Fraction) -> Poly:
+    return _trim([v * f for v in a])
+
+
+def p_shift_down(a: Poly) -> Poly:
+    """Divide by s; the constant term must be exactly zero."""
+    if a[0] != 0:
+        raise ArithmeticError("polynomial is not divisible by s")
+    return a[1:] if len(a) > 1 else (Fraction(0),)
+
+
+def p_shift_up(a: Poly) -> Poly:
+    """Multiply by s."""
+    return (Fraction(0),) + tuple(a)
+
+
+def determinant(matrix: list[list[Poly]]) -> Poly:
+    """Determinant of a small polynomial matrix by Laplace expansion (memoised)."""
+    n = len(matrix)
+
+    @lru_cache(maxsize=None)
+    def minor(row: int, cols: tuple) -> Poly:
+        if row == n:
+            return (Fraction(1),)
+        total: Poly = (Fraction(0),)
+        for pos, col in enumerate(cols):
+            entry = matrix[row][col]
+            if len(entry) == 1 and entry[0] == 0:
+                continue
+            rest = cols[:pos] + cols[pos + 1 :]
+            term = p_mul(entry, minor(row + 1, rest))
+            total = p_add(total, term if pos % 2 == 0 else p_neg(term))
+        return total
+
+    return minor(0, tuple(range(n)))
+
+
+def cofactor(matrix: list[list[Poly]], i: int, j: int) -> Poly:
+    """(-1)^(i+j) times the minor of ``matrix`` without row i and column j."""
+    sub = [[entry for c, entry in enumerate(row) if c != j] for r, row in enumerate(matrix) if r != i]
+    d = determinant(sub) if sub else (Fraction(1),)
+    return d if (i + j) % 2 == 0 else p_neg(d)
+
+
+def _dynamic_stiffness(model: LumpedModel, unit_slots: tuple) -> list[list[Poly]]:
+    n = model.n_masses
+    M = model.mass_matrix
+    K = model.stiffness_matrix
+    U = np.zeros((n, n))
+    for slot in unit_slots:
+        e = model.incidence(slot)
+        U += np.outer(e, e)
+    # exact: stiffness entries are sums of the float parameters, formed
+    # again here in rational arithmetic from the links
+    Kx = [[Fraction(0)] * n for _ in range(n)]
+    for link in model.links:
+        kv = Fraction(link.stiffness)
+        for (r, c_), sign in (((link.a, link.a), 1), ((link.b, link.b), 1), ((link.a, link.b), -1), ((link.b, link.a), -1)):
+            Kx[r][c_] += sign * kv
+    Kx[model.tyre_node][model.tyre_node] += Fraction(model.tyre_stiffness)
+    del K
+    out = []
+    for r in range(n):
+        row = []
+        for c_ in range(n):
+            mass = Fraction(M[r, c_]) if r == c_ else Fraction(0)
+            row.append(_trim([Kx[r][c_], Fraction(0), mass]) if (mass or Kx[r][c_]) else (Fraction(0),))
+        out.append(row)
+    # unit admittance terms: u_i enters with coefficient U[r, c] (a constant)
+    for r in range(n):
+        for c_ in range(n):
+            if U[r, c_]:
+                out[r][c_] = p_add(out[r][c_], (Fraction(U[r, c_]),))
+    return out
+
+
+@lru_cache(maxsize=32)
+def multilinear_transfer_polynomials(model: LumpedModel) -> dict:
+    """Multilinear coefficients of the denominator and output numerators.
+
+    For road velocity input w, every output is N(s; u) / D(s; u) with
+
+    * D = det Z;
+    * acceleration: N = s k1 C_{t,body};
+    * tyre force:   N = k1 (k1 C_{t,t} - det Z) / s;
+    * gap:          N = k1 (C_{t,rotor} - C_{t,stator}) / s,
+
+    where t is the tyre node and C are cofactors of Z. The divisions by s
+    are exact.
+
+    Parameters
+    ----------
+    model : LumpedModel
+
+    Returns
+    -------
+    dict
+        ``{"slots": tuple, "subsets": tuple of tuples, "den": [...],
+        output: [...]}``: for each subset S (a tuple of slots, in
+        ``subsets`` order) a float array of ascending coefficients of a_S(s).
+    """
+    slots = model.slots
+    subsets = tuple(c for r in range(len(slots) + 1) for c in combinations(slots, r))
+    t = model.tyre_node
+    k1 = Fraction(model.tyre_stiffness)
+    raw: dict[tuple, dict[str, Poly]] = {}
+    for subset in subsets:
+        Z = _dynamic_stiffness(model, subset)
+        det = determinant(Z)
+        polys = {"den": det}
+        polys["acceleration"] = p_shift_up(p_scale(cofactor(Z, t, model.body_node), k1))
+        polys["tyre_force"] = p_add(p_scale(cofactor(Z, t, t), k1 * k1), p_scale(det, -k1))
+        if model.gap_nodes is not None:
+            stator, rotor = model.gap_nodes
+            polys["gap"] = p_scale(p_add(cofactor(Z, t, rotor), p_neg(cofactor(Z, t, stator))), k1)
+        raw[subset] = polys
+    names = list(raw[()])
+    result: dict = {"slots": slots, "subsets": subsets}
+    for name in names:
+        coeffs = []
+        for subset in subsets:
+            # Moebius inversion over the subset lattice
+            total: Poly = (Fraction(0),)
+            for r in range(len(subset) + 1):
+                for sub in combinations(subset, r):
+                    term = raw[sub][name]
+                    total = p_add(total, term if (len(subset) - r) % 2 == 0 else p_neg(term))
+            if name in ("tyre_force", "gap"):
+                total = p_shift_down(total)
+            coeffs.append(np.array([float(v) for v in total]))
+        result[name] = coeffs
+    return result

@@ -1,0 +1,418 @@
+"""Passive absorber networks of springs, dampers and inerters.
+
+A network is a series/parallel tree of two-terminal elements. It is described
+by its *admittance* Y(s) = force / relative velocity (the force-current
+analogy of Smith 2002):
+
+=========  ===========  ====================
+element    admittance   parameter [unit]
+=========  ===========  ====================
+spring     k / s        stiffness k [N/m]
+damper     c            damping c [N s/m]
+inerter    b s          inertance b [kg]
+=========  ===========  ====================
+
+Admittances add in parallel; impedances 1/Y add in series. A network placed
+between two masses contributes ``s Y(s)`` to the dynamic stiffness.
+
+Trees are *symbolic*: each element carries a symbol (``"k"``, ``"c"``, ``"b"``)
+and values are supplied separately, as scalars or as arrays of many designs,
+so one tree serves a whole batch of designs.
+
+The nine named layouts of the paper (its Figure 2 is lost; this numbering is
+the project's, see :data:`LAYOUT_DESCRIPTIONS`):
+
+I-1 damper; III-1 k‖c‖b; III-2 c–(k‖b) (the paper's Eq. A3); III-3 k–(c‖b);
+III-4 b–(k‖c); III-5 c‖(k–b); III-6 b‖(k–c); III-7 k–c–b; III-8 k‖(c–b),
+where ‖ is "in parallel with" and – is "in series with".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Mapping, Union
+
+import numpy as np
+
+from . import polynomials as poly
+
+__all__ = [
+    "Spring",
+    "Damper",
+    "Inerter",
+    "Series",
+    "Parallel",
+    "Network",
+    "Absorber",
+    "LAYOUTS",
+    "LAYOUT_DESCRIPTIONS",
+    "PARALLEL_SPRING_LAYOUTS",
+    "absorber",
+    "layout",
+    "parse_absorber_spec",
+    "symbols",
+    "admittance",
+    "rational",
+    "static_stiffness",
+    "removable_symbols",
+]
+
+
+@dataclass(frozen=True)
+class Spring:
+    """Linear spring, admittance k/s; ``symbol`` names its stiffness [N/m]."""
+
+    symbol: str = "k"
+    kind = "spring"
+
+
+@dataclass(frozen=True)
+class Damper:
+    """Linear viscous damper, admittance c; ``symbol`` names its damping [N s/m]."""
+
+    symbol: str = "c"
+    kind = "damper"
+
+
+@dataclass(frozen=True)
+class Inerter:
+    """Ideal inerter, admittance b s; ``symbol`` names its inertance [kg]."""
+
+    symbol: str = "b"
+    kind = "inerter"
+
+
+@dataclass(frozen=True)
+class Series:
+    """Sub-networks in series (their impedances add)."""
+
+    children: tuple
+
+    def __init__(self, *children: "Network") -> None:
+        if len(children) < 2:
+            raise ValueError("a series connection needs at least two sub-networks")
+        object.__setattr__(self, "children", tuple(children))
+
+
+@dataclass(frozen=True)
+class Parallel:
+    """Sub-networks in parallel (their admittances add)."""
+
+    children: tuple
+
+    def __init__(self, *children: "Network") -> None:
+        if len(children) < 2:
+            raise ValueError("a parallel connection needs at least two sub-networks")
+        object.__setattr__(self, "children", tuple(children))
+
+
+Network = Union[Spring, Damper, Inerter, Series, Parallel]
+_ELEMENTS = (Spring, Damper, Inerter)
+
+k, c, b = Spring(), Damper(), Inerter()
+
+#: The named layouts: I-1 and the eight one-spring, one-damper, one-inerter networks.
+LAYOUTS: dict[str, Network] = {
+    "I-1": c,
+    "III-1": Parallel(k, c, b),
+    "III-2": Series(c, Parallel(k, b)),
+    "III-3": Series(k, Parallel(c, b)),
+    "III-4": Series(b, Parallel(k, c)),
+    "III-5": Parallel(c, Series(k, b)),
+    "III-6": Parallel(b, Series(k, c)),
+    "III-7": Series(k, c, b),
+    "III-8": Parallel(k, Series(c, b)),
+}
+del k, c, b
+
+#: Human-readable topology of each named layout.
+LAYOUT_DESCRIPTIONS: dict[str, str] = {
+    "I-1": "damper c",
+    "III-1": "k ‖ c ‖ b",
+    "III-2": "c – (k ‖ b)",
+    "III-3": "k – (c ‖ b)",
+    "III-4": "b – (k ‖ c)",
+    "III-5": "c ‖ (k – b)",
+    "III-6": "b ‖ (k – c)",
+    "III-7": "k – c – b",
+    "III-8": "k ‖ (c – b)",
+}
+
+#: Layouts whose spring is in parallel with the whole network. Its stiffness
+#: would add to the static stiffness, so optimisations fix it to 0.
+PARALLEL_SPRING_LAYOUTS: frozenset[str] = frozenset({"III-1", "III-8"})
+
+
+def _check_tree(tree: Network) -> None:
+    if isinstance(tree, _ELEMENTS):
+        return
+    if isinstance(tree, (Series, Parallel)):
+        for child in tree.children:
+            _check_tree(child)
+        return
+    raise TypeError(f"not a network element or connection: {tree!r}")
+
+
+def _walk(tree: Network):
+    if isinstance(tree, _ELEMENTS):
+        yield tree
+    else:
+        for child in tree.children:
+            yield from _walk(child)
+
+
+def symbols(tree: Network) -> tuple[str, ...]:
+    """Element symbols of ``tree`` in order of first appearance."""
+    _check_tree(tree)
+    seen: dict[str, None] = {}
+    for element in _walk(tree):
+        seen.setdefault(element.symbol, None)
+    return tuple(seen)
+
+
+def removable_symbols(tree: Network) -> frozenset[str]:
+    """Symbols of springs in parallel with the rest of the whole network.
+
+    Such a spring may be given the value 0 (the branch is then removed); any
+    other element must be positive.
+    """
+    if isinstance(tree, Parallel):
+        return frozenset(ch.symbol for ch in tree.children if isinstance(ch, Spring))
+    return frozenset()
+
+
+# --------------------------------------------------------------------------
+# numeric evaluation
+
+
+def admittance(tree: Network, values: Mapping[str, object], s: object) -> np.ndarray:
+    """Admittance Y(s) = force / relative velocity [N s/m] of a network.
+
+    Parameters
+    ----------
+    tree : Network
+        The network.
+    values : mapping of str to float or array
+        Element values by symbol: stiffness [N/m], damping [N s/m],
+        inertance [kg]. Arrays broadcast against ``s``.
+    s : complex or array
+        Laplace variable [rad/s].
+
+    Returns
+    -------
+    ndarray
+        Y(s), broadcast over ``s`` and the values.
+    """
+    s = np.asarray(s, dtype=complex)
+    if isinstance(tree, Spring):
+        return np.asarray(values[tree.symbol]) / s
+    if isinstance(tree, Damper):
+        return np.asarray(values[tree.symbol]) + 0.0 * s
+    if isinstance(tree, Inerter):
+        return np.asarray(values[tree.symbol]) * s
+    parts = [admittance(child, values, s) for child in tree.children]
+    if isinstance(tree, Parallel):
+        return sum(parts[1:], parts[0])
+    return 1.0 / sum((1.0 / part for part in parts[1:]), 1.0 / parts[0])
+
+
+def rational(tree: Network, values: Mapping[str, object]) -> tuple[np.ndarray, np.ndarray]:
+    """Admittance as a ratio of polynomials, Y(s) = p(s) / q(s).
+
+    Parameters
+    ----------
+    tree : Network
+        The network.
+    values : mapping of str to float or array
+        Element values by symbol [N/m, N s/m, kg]; arrays give a batch.
+
+    Returns
+    -------
+    p, q : ndarray
+        Coefficients in *ascending* powers of s along the last axis, batch
+        dimensions first. Common factors of s that the series/parallel
+        algebra creates (e.g. two springs in parallel) are cancelled, and a
+        spring of value exactly 0 in parallel with the rest is removed.
+    """
+    _check_tree(tree)
+    batch = np.broadcast_shapes(*(np.shape(values[sym]) for sym in symbols(tree)))
+    zeros = _zero_parallel_springs(tree, values)
+    if zeros:
+        kept = tuple(ch for ch in tree.children if not (isinstance(ch, Spring) and ch.symbol in zeros))
+        tree = kept[0] if len(kept) == 1 else Parallel(*kept)
+    p, q = _rational(tree, values, batch)
+    return poly.cancel_common_s(p, q)
+
+
+def _zero_parallel_springs(tree: Network, values: Mapping[str, object]) -> set[str]:
+    zeros = set()
+    for sym in removable_symbols(tree):
+        v = np.asarray(values[sym], dtype=float)
+        if np.all(v == 0.0):
+            zeros.add(sym)
+        elif np.any(v == 0.0):
+            raise ValueError(f"spring {sym!r} is 0 for some designs of a batch and not for others")
+    return zeros
+
+
+def _rational(tree: Network, values: Mapping[str, object], batch: tuple) -> tuple[np.ndarray, np.ndarray]:
+    if isinstance(tree, _ELEMENTS):
+        v = np.broadcast_to(np.asarray(values[tree.symbol], dtype=float), batch)[..., None]
+        one = np.ones(batch + (1,))
+        zero = np.zeros(batch + (1,))
+        if isinstance(tree, Spring):
+            return v, np.concatenate([zero, one], axis=-1)  # k / s
+        if isinstance(tree, Damper):
+            return v, one  # c / 1
+        return np.concatenate([zero, v], axis=-1), one  # b s / 1
+    p, q = _rational(tree.children[0], values, batch)
+    for child in tree.children[1:]:
+        p2, q2 = _rational(child, values, batch)
+        cross = poly.add(poly.mul(p, q2), poly.mul(p2, q))
+        if isinstance(tree, Parallel):
+            p, q = cross, poly.mul(q, q2)
+        else:  # series: Y = Y1 Y2 / (Y1 + Y2)
+            p, q = poly.mul(p, p2), cross
+        p, q = poly.cancel_common_s(p, q)
+    return p, q
+
+
+def static_stiffness(tree: Network, values: Mapping[str, object]) -> np.ndarray:
+    """Static stiffness the network adds, lim_{s->0} s Y(s) [N/m]."""
+    p, q = rational(tree, values)
+    # s Y(s) = s p / q; finite at 0: equals p(0)/q'(0) if q(0) = 0, else 0.
+    q0 = q[..., 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        pole = p[..., 0] / q[..., 1] if q.shape[-1] > 1 else np.zeros_like(q0)
+    return np.where(q0 == 0.0, pole, 0.0)
+
+
+# --------------------------------------------------------------------------
+# absorbers: a layout with values
+
+
+@dataclass(frozen=True)
+class Absorber:
+    """A network with element values: one absorber of a design.
+
+    Parameters
+    ----------
+    name : str
+        Layout name (e.g. ``"III-2"``) or ``"custom"``.
+    tree : Network
+        Topology.
+    values : dict of str to float or ndarray
+        Element values by symbol: springs [N/m], dampers [N s/m],
+        inerters [kg]. Each is positive and finite; a spring in parallel
+        with the rest of the network may be 0 (removed). Arrays describe a
+        batch of designs sharing the topology.
+    """
+
+    name: str
+    tree: Network
+    values: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        _check_tree(self.tree)
+        object.__setattr__(self, "values", _validated_values(self.name, self.tree, self.values))
+
+    def admittance(self, s: object) -> np.ndarray:
+        """Y(s) [N s/m] at Laplace variable(s) ``s`` [rad/s]."""
+        return admittance(self.tree, self.values, s)
+
+    def rational(self) -> tuple[np.ndarray, np.ndarray]:
+        """(p, q), ascending coefficients of Y(s) = p(s)/q(s); see :func:`rational`."""
+        return rational(self.tree, self.values)
+
+    @property
+    def is_batch(self) -> bool:
+        """True if any value is an array with more than zero dimensions."""
+        return any(np.ndim(v) > 0 for v in self.values.values())
+
+    def spec(self) -> str:
+        """Compact text form ``LAYOUT:k=...,c=...`` (scalar values only)."""
+        body = ",".join(f"{sym}={float(v):.6g}" for sym, v in self.values.items())
+        return f"{self.name}:{body}"
+
+    def as_record(self) -> dict:
+        """JSON-ready ``{"layout": name, symbol: value, ...}`` (scalar values)."""
+        return {"layout": self.name, **{sym: float(v) for sym, v in self.values.items()}}
+
+
+def _validated_values(name: str, tree: Network, values: Mapping[str, object]) -> dict:
+    needed = symbols(tree)
+    unknown = sorted(set(values) - set(needed))
+    if unknown:
+        raise ValueError(f"layout {name} has no element {unknown[0]!r} (its elements: {', '.join(needed)})")
+    missing = [sym for sym in needed if sym not in values]
+    if missing:
+        raise ValueError(f"layout {name} needs a value for {missing[0]!r}")
+    removable = removable_symbols(tree)
+    checked = {}
+    for sym in needed:
+        arr = np.asarray(values[sym], dtype=float) if not isinstance(values[sym], str) else None
+        if arr is None:
+            raise ValueError(f"{name} element {sym} must be a number, got {values[sym]!r}")
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"{name} element {sym} must be finite, got {values[sym]!r}")
+        low_ok = arr >= 0.0 if sym in removable else arr > 0.0
+        if not np.all(low_ok):
+            what = "non-negative" if sym in removable else "positive"
+            raise ValueError(f"{name} element {sym} must be {what}, got {values[sym]!r}")
+        checked[sym] = float(arr) if arr.ndim == 0 else arr
+    return checked
+
+
+def absorber(layout_name: str, **values: object) -> Absorber:
+    """A named layout with element values.
+
+    Parameters
+    ----------
+    layout_name : str
+        One of :data:`LAYOUTS` (``"I-1"``, ``"III-1"`` ... ``"III-8"``).
+    **values : float or array
+        ``k`` [N/m], ``c`` [N s/m], ``b`` [kg], as the layout needs.
+
+    Examples
+    --------
+    >>> absorber("III-2", k=2e4, c=3000, b=150).spec()
+    'III-2:k=20000,c=3000,b=150'
+    """
+    try:
+        tree = LAYOUTS[layout_name]
+    except KeyError:
+        raise ValueError(f"unknown layout {layout_name!r}; known: {', '.join(LAYOUTS)}") from None
+    return Absorber(layout_name, tree, values)
+
+
+layout = absorber
+
+
+def parse_absorber_spec(spec: str) -> Absorber:
+    """Parse ``"LAYOUT:k=...,c=...,b=..."`` into an :class:`Absorber`.
+
+    Raises
+    ------
+    ValueError
+        With a one-line message naming what is wrong.
+    """
+    name, sep, body = spec.strip().partition(":")
+    name = name.strip()
+    if name not in LAYOUTS:
+        raise ValueError(f"unknown layout {name!r} in {spec!r}; known: {', '.join(LAYOUTS)}")
+    values: dict[str, float] = {}
+    for item in filter(None, (part.strip() for part in body.split(","))):
+        sym, eq, text = item.partition("=")
+        if not eq or not sym.strip():
+            raise ValueError(f"expected NAME=VALUE in {spec!r}, got {item!r}")
+        try:
+            values[sym.strip()] = float(text)
+        except ValueError:
+            raise ValueError(f"value of {sym.strip()!r} in {spec!r} is not a number: {text!r}") from None
+    return absorber(name, **values)
+
+
+def default_damper(c: float) -> Absorber:
+    """The benchmark absorber: a plain damper of ``c`` [N s/m]."""
+    return absorber("I-1", c=c)
+

@@ -1,0 +1,73 @@
+"""Batched polynomial arithmetic on coefficient arrays.
+
+Coefficients are in *ascending* powers along the last axis (``a[..., i]``
+multiplies ``s**i``); leading axes are a batch of designs. Exact (rational
+arithmetic) counterparts for one-off precomputation live in
+:mod:`iwmlib.exact`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["mul", "add", "scale", "cancel_common_s", "mirror", "even_part_in_square"]
+
+
+def mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Product of two batched polynomials (broadcast over the batch axes)."""
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
+    batch = np.broadcast_shapes(a.shape[:-1], b.shape[:-1])
+    out = np.zeros(batch + (a.shape[-1] + b.shape[-1] - 1,))
+    for i in range(a.shape[-1]):
+        out[..., i : i + b.shape[-1]] += a[..., i, None] * b
+    return out
+
+
+def add(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Sum of two batched polynomials of possibly different degree."""
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
+    n = max(a.shape[-1], b.shape[-1])
+    batch = np.broadcast_shapes(a.shape[:-1], b.shape[:-1])
+    out = np.zeros(batch + (n,))
+    out[..., : a.shape[-1]] += a
+    out[..., : b.shape[-1]] += b
+    return out
+
+
+def scale(a: np.ndarray, factor: float) -> np.ndarray:
+    """Substitute s -> factor * s: coefficient i is multiplied by factor**i."""
+    a = np.asarray(a, dtype=float)
+    return a * np.asarray(factor, dtype=float)[..., None] ** np.arange(a.shape[-1])
+
+
+def cancel_common_s(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Cancel powers of s common to p and q, and drop all-zero leading terms.
+
+    Only factors that are *structurally* zero (exactly 0 for every design of
+    the batch) are removed, so the result does not depend on a tolerance.
+    """
+    while p.shape[-1] > 1 and q.shape[-1] > 1 and not p[..., 0].any() and not q[..., 0].any():
+        p, q = p[..., 1:], q[..., 1:]
+    while p.shape[-1] > 1 and not p[..., -1].any():
+        p = p[..., :-1]
+    while q.shape[-1] > 1 and not q[..., -1].any():
+        q = q[..., :-1]
+    return p, q
+
+
+def mirror(a: np.ndarray) -> np.ndarray:
+    """Coefficients of a(-s)."""
+    a = np.asarray(a, dtype=float)
+    return a * (-1.0) ** np.arange(a.shape[-1])
+
+
+def even_part_in_square(a: np.ndarray) -> np.ndarray:
+    """Coefficients of |a(j w)|^2 as a polynomial in x = w^2.
+
+    ``a(s) a(-s)`` is even in s; substituting s^2 = -x gives a polynomial in
+    x whose value at x = w^2 is |a(j w)|^2 for real coefficients.
+    """
+    sq = mul(a, mirror(a))[..., ::2]
+    return sq * (-1.0) ** np.arange(sq.shape[-1])

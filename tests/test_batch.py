@@ -1,0 +1,123 @@
+"""The fast batch path against the single-design paths and the reference."""
+
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+import reference_model as ref
+from iwmlib import Design, Road, absorber, evaluate, quarter_car_model
+from iwmlib.batch import BatchEvaluator, routh_stable
+from iwmlib.networks import LAYOUTS
+
+INERTER_LAYOUTS = [name for name in LAYOUTS if name != "I-1"]
+BOUNDS = {"k": (2.0, 7.0), "c": (1.5, 5.0), "b": (-1.0, 4.0)}  # log10 ranges
+
+
+def _random(ev, n, rng):
+    cols = []
+    for name in ev.parameter_names:
+        lo, hi = BOUNDS[name[-1]]
+        cols.append(10 ** rng.uniform(lo, hi, n))
+    return np.column_stack(cols)
+
+
+def _design_of(ev, row):
+    by_slot = {}
+    for value, name in zip(row, ev.parameter_names):
+        slot, sym = name.split(".")
+        by_slot.setdefault(slot, {})[sym] = float(value)
+    return Design(**{slot: absorber(ev.layout_names[slot], **vals) for slot, vals in by_slot.items()})
+
+
+def test_benchmark_through_the_batch():
+    ev = BatchEvaluator(layouts={"strut": "I-1", "stator_bush": "I-1", "rotor_bush": "I-1"}, with_jm_h2=True)
+    res = ev(np.array([[5000.0, 1000.0, 1000.0]]))
+    truth = ref.indices(ref.DEFAULT_PARAMS, *ref.default_networks())
+    assert res.J1[0] == pytest.approx(truth["J1"], rel=1e-12)
+    assert res.J3[0] == pytest.approx(truth["J3"], rel=1e-12)
+    assert res.Jm[0] == pytest.approx(truth["Jm"], rel=1e-12)
+    assert res.Jm_H2[0] == pytest.approx(truth["Jm_H2"], rel=1e-11)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_random_inerter_designs_against_reference(seed):
+    rng = np.random.default_rng(seed)
+    layouts = dict(zip(("strut", "stator_bush", "rotor_bush"), rng.choice(INERTER_LAYOUTS, 3)))
+    ev = BatchEvaluator(layouts=layouts, with_jm_h2=True)
+    X = _random(ev, 3, rng)
+    res = ev(X)
+    for i, row in enumerate(X):
+        d = _design_of(ev, row)
+        nets = [ref.network(d[s].name, **d[s].values) for s in ("strut", "stator_bush", "rotor_bush")]
+        truth = ref.indices(ref.DEFAULT_PARAMS, *nets)
+        for name in ("J1", "J3", "Jm", "Jm_H2"):
+            assert getattr(res, name)[i] == pytest.approx(truth[name], rel=1e-8), (layouts, name)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_random_designs_batch_vs_state_space(seed):
+    rng = np.random.default_rng(100 + seed)
+    layouts = dict(zip(("strut", "stator_bush", "rotor_bush"), rng.choice(list(LAYOUTS), 3)))
+    ev = BatchEvaluator(layouts=layouts)
+    X = _random(ev, 25, rng)
+    res = ev(X)
+    for i in range(0, 25, 5):
+        ss = evaluate(_design_of(ev, X[i]), method="state-space")
+        # both exact; the Lyapunov route loses digits on stiff designs
+        for name in ("J1", "J3", "Jm"):
+            assert getattr(res, name)[i] == pytest.approx(getattr(ss, name), rel=1e-6), (layouts, name)
+
+
+def test_mapping_input_fixed_slots_and_chunks():
+    ev = BatchEvaluator(layouts={"strut": "III-4"})
+    assert ev.parameter_names == ("strut.b", "strut.k", "strut.c")
+    rng = np.random.default_rng(7)
+    X = _random(ev, 2500, rng)  # more than one chunk
+    a = ev(X)
+    b = ev({"strut": {"b": X[:, 0], "k": X[:, 1], "c": X[:, 2]}})
+    np.testing.assert_array_equal(a.J1, b.J1)
+    one = evaluate(Design(strut=absorber("III-4", b=X[2100, 0], k=X[2100, 1], c=X[2100, 2])))
+    assert a.J1[2100] == pytest.approx(one.J1, rel=1e-12)
+    assert a.Jm[2100] == pytest.approx(one.Jm, rel=1e-12)
+
+
+def test_scalar_broadcast_in_mapping():
+    ev = BatchEvaluator(layouts={"strut": "III-2"})
+    res = ev({"strut": {"k": 2e4, "c": np.array([1e3, 2e3, 3e3]), "b": 150.0}})
+    assert res.J1.shape == (3,)
+
+
+def test_quarter_car_batch_has_no_jm():
+    ev = BatchEvaluator(quarter_car_model(), layouts={"strut": "I-1"})
+    res = ev(np.array([[1000.0], [5000.0]]))
+    assert res.Jm is None and np.all(np.isfinite(res.J1))
+    with pytest.raises(ValueError, match="no absorber slot 'stator_bush'"):
+        BatchEvaluator(quarter_car_model(), layouts={"stator_bush": "I-1"})
+
+
+@pytest.mark.parametrize(
+    "kwargs, values, message",
+    [
+        ({"layouts": {"strut": "III-9"}}, None, "unknown layout"),
+        ({"layouts": {"wing": "I-1"}}, None, "unknown absorber location"),
+        ({"layouts": {"strut": "I-1"}}, np.array([[-1.0]]), "must be positive"),
+        ({"layouts": {"strut": "I-1"}}, np.array([[np.nan]]), "must be finite"),
+        ({"layouts": {"strut": "I-1"}}, np.ones((2, 3)), "expected an array of shape"),
+        ({"layouts": {"strut": "III-2"}}, {"strut": {"k": 1.0, "c": 1.0}}, "needs a value for 'b'"),
+    ],
+)
+def test_bad_input(kwargs, values, message):
+    with pytest.raises(ValueError, match=message):
+        BatchEvaluator(**kwargs)(values)
+
+
+def test_routh_test():
+    # (s+1)(s+2)(s^2+s+5) stable; s^2 - s + 1 unstable; s^2 + 1 marginal
+    stable = np.polymul(np.polymul([1, 1], [1, 2]), [1, 1, 5])[::-1]
+    assert routh_stable(stable[None, :])[0]
+    assert not routh_stable(np.array([[1.0, -1.0, 1.0]]))[0]
+    assert not routh_stable(np.array([[1.0, 0.0, 1.0]]))[0]
+    roots = np.array([-1e-3 + 600j, -1e-3 - 600j, -5.0, -2e3])
+    assert routh_stable(np.poly(roots).real[::-1][None, :])[0]

@@ -1,0 +1,54 @@
+import json
+import subprocess
+import sys
+
+import pytest
+
+from iwmlib.cli import main
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_json_defaults_reproduce_eq7(capsys):
+    code, out, _ = run(capsys, "indices", "--json")
+    assert code == 0
+    data = json.loads(out)
+    assert set(data) == {"J1", "J3", "Jm"}
+    assert f"{data['J1']:.4g}" == "1.473" and f"{data['J3']:.4g}" == "928.5" and f"{data['Jm'] * 1e6:.4g}" == "2.265"
+
+
+def test_table_output_and_options(capsys):
+    code, out, _ = run(capsys, "indices", "--strut", "III-2:k=2e4,c=3000,b=150", "--speed-kmh", "90", "--param", "m2=400")
+    assert code == 0 and "III-2" in out and "V = 90 km/h" in out and "J1" in out and "um" in out
+
+
+def test_quarter_car_json_has_null_jm(capsys):
+    code, out, _ = run(capsys, "indices", "--model", "quarter-car", "--json")
+    assert code == 0 and json.loads(out)["Jm"] is None
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--strut", "III-9:c=1"], "unknown layout 'III-9'"),
+        (["--param", "mass=3"], "unknown vehicle parameter 'mass'"),
+        (["--param", "m1"], "NAME=VALUE"),
+        (["--strut", "III-2:k=2e4,c=3000"], "needs a value for 'b'"),
+        (["--rotor-bush", "I-1:c=-1"], "must be positive"),
+        (["--param", "k1=nan"], "must be finite"),
+        (["--kappa", "0"], "kappa must be positive"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_2(capsys, argv, message):
+    code, out, err = run(capsys, "indices", *argv)
+    assert code == 2 and out == ""
+    assert err.count("\n") == 1 and message in err and err.startswith("iwm: error:")
+
+
+def test_console_script_entry_point():
+    proc = subprocess.run([sys.executable, "-m", "iwmlib.cli", "indices", "--json"], capture_output=True, text=True)
+    assert proc.returncode == 0 and "J1" in proc.stdout
