@@ -376,7 +376,7 @@ def absorber(layout_name: str, **values: object) -> Absorber:
     Examples
     --------
     >>> absorber("III-2", k=2e4, c=3000, b=150).spec()
-    'III-2:k=20000,c=3000,b=150'
+    'III-2:c=3000,k=20000,b=150'
     """
     try:
         tree = LAYOUTS[layout_name]

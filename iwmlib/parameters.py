@@ -193,10 +193,13 @@ class Road:
 
     @property
     def h2_scale(self) -> float:
-        """Factor 2 pi sqrt(kappa V) of the paper's Eqs. 4, 5 and A9 [sqrt(m^3/s)].
+        """Factor 2 pi sqrt(kappa V) of the paper's Eqs. 4, 5 and A9 [m s^-1/2].
 
         An index is ``J = h2_scale * ||F||_2`` where ``F`` is the transfer
         function from road *velocity* to the output (body acceleration, tyre
         force or gap deformation), so the unit of J is that of the output.
+        (kappa is quoted in m^3/cycle after Smith & Wang 2004; with
+        S(n) = kappa n^-2 and n in cycle/m it is dimensionally m cycle,
+        hence the unit here.)
         """
         return 2.0 * math.pi * math.sqrt(self.kappa * self.speed)

@@ -168,6 +168,19 @@ def test_three_mass_model_has_rigid_bushes():
     assert five.J3 == pytest.approx(three.J3, rel=1e-4)
 
 
+def test_any_tree_in_the_model_two_methods_agree():
+    from iwmlib.networks import Absorber, Damper, Series
+
+    tree = Series(Parallel(Spring("k1"), Inerter("b1")), Parallel(Damper("c1"), Series(Spring("k2"), Inerter("b2"))))
+    strut = Absorber("custom", tree, {"k1": 2e5, "b1": 80.0, "c1": 4e3, "k2": 3e4, "b2": 150.0})
+    two_dampers = Absorber("custom", Parallel(Damper("c1"), Series(Damper("c2"), Spring("k"))), {"c1": 600.0, "c2": 900.0, "k": 2e4})
+    design = Design(strut=strut, rotor_bush=two_dampers)
+    a = evaluate(design)
+    b = evaluate(design, method="state-space")
+    for name in ("J1", "J3", "Jm", "Jm_H2"):
+        assert getattr(a, name) == pytest.approx(getattr(b, name), rel=1e-8), name
+
+
 # ---------------------------------------------------------------- edge cases
 
 def test_undamped_design_is_inf_with_a_warning():
