@@ -6,7 +6,7 @@ performance of an in-wheel motor system*, Vehicle System Dynamics 62(8), 2024.
 
 from .indices import Indices, default_indices, evaluate, jm_grid
 from .model import SLOTS, Design, LumpedModel, build_model, iwm_model, quarter_car_model, state_space, three_mass_model
-from .networks import LAYOUTS, Absorber, absorber, layout, parse_absorber_spec
+from .networks import LAYOUTS, Absorber, absorber, parse_absorber_spec
 from .parameters import Road, VehicleParameters
 
 __version__ = "0.1.0"
@@ -26,7 +26,6 @@ __all__ = [
     "evaluate",
     "iwm_model",
     "jm_grid",
-    "layout",
     "parse_absorber_spec",
     "quarter_car_model",
     "state_space",

@@ -16,9 +16,14 @@ state-space/Lyapunov path of :mod:`iwmlib.indices`:
 3. Jm: the paper's 1571-point sum of |N/D|^2, with the real and imaginary
    parts of N(j w) and D(j w) evaluated for the whole batch by one matrix
    product with a fixed Vandermonde matrix in x = (w / w_max)^2.
-4. Stability: a vectorised Routh test of D. A design it cannot certify, or
-   whose result is not finite, is recomputed by the exact state-space path
-   (which returns ``inf`` with a warning if it is truly unstable).
+4. Stability: a vectorised Routh test of D. A design it cannot certify in
+   floating point (a very lightly damped mode, whose H2 system is then
+   nearly singular too) is decided by an exact Routh test, and its H2
+   norms computed by an exact solve, both in rational arithmetic on the
+   same coefficients (milliseconds each; rare). A design that is not
+   asymptotically stable gets ``inf`` with a warning. Only a certified
+   design whose result is still not finite is recomputed by the
+   state-space route, as a last resort.
 """
 
 from __future__ import annotations
@@ -31,7 +36,7 @@ from typing import Mapping
 import numpy as np
 
 from . import polynomials as poly
-from .exact import multilinear_transfer_polynomials
+from .exact import h2_squared_exact, is_hurwitz, multilinear_transfer_polynomials
 from .indices import jm_grid, jm_step, state_space_indices
 from .model import SLOTS, Design, LumpedModel, iwm_model
 from .networks import LAYOUTS, Absorber, Network, rational, symbols
@@ -109,6 +114,9 @@ def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
     Returns
     -------
     ndarray, shape (N, p)
+        NaN where the refined float solve has not converged to ~1e-11
+        (an ill-conditioned system: a nearly undamped mode); the caller
+        then uses :func:`iwmlib.exact.h2_squared_exact`.
     """
     N, n1 = den.shape
     n = n1 - 1
@@ -138,9 +146,12 @@ def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
     rhs = rhs / row
     col = _power_of_two(np.abs(mat).max(axis=1, keepdims=True))
     mat = mat / col
-    y = _refined_solve(mat, rhs)
+    y, change = _refined_solve(mat, rhs)
     x = y / np.swapaxes(col, 1, 2)
-    return x[:, n - 1, :] / a[:, n, None] * w0[:, None]
+    result = x[:, n - 1, :] / a[:, n, None] * w0[:, None]
+    converged = np.all(change[:, n - 1, :] <= 1e-11 * np.abs(y[:, n - 1, :]), axis=1)
+    result[~converged] = np.nan
+    return result
 
 
 def _power_of_two(x: np.ndarray) -> np.ndarray:
@@ -149,13 +160,23 @@ def _power_of_two(x: np.ndarray) -> np.ndarray:
         return np.where(x > 0, np.exp2(np.round(np.log2(np.where(x > 0, x, 1.0)))), 1.0)
 
 
-def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> np.ndarray:
-    """Batched LU solve with iterative refinement in extended precision.
+def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> tuple[np.ndarray, np.ndarray]:
+    """Batched LU solve with iterative refinement, and its last correction.
 
-    The residual rhs - mat @ x is formed in ``numpy.longdouble`` (80-bit on
-    x86), so the solution is accurate to working precision as long as the
-    system's condition number is below about 1/eps of float64, which the
-    ill-conditioned Hurwitz-type systems of stiff vehicles need.
+    The Hurwitz-type systems of stiff designs are ill-conditioned; without
+    refinement J1 loses up to ~1e-4 relative in the corners of the design
+    space, with two steps it is within ~1e-13 of exact rational arithmetic
+    (tests/test_exact_truth.py). The residual rhs - mat @ x is formed in
+    ``numpy.longdouble`` (80-bit on x86, plain float64 elsewhere), which
+    keeps the refinement converging for condition numbers close to 1/eps.
+
+    Returns
+    -------
+    x : ndarray
+        Solution (NaN for singular systems).
+    change : ndarray
+        Magnitude of the last correction: small where refinement has
+        converged, comparable to x where the system is too ill-conditioned.
     """
     try:
         x = np.linalg.solve(mat, rhs)
@@ -167,14 +188,17 @@ def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> np.ndarr
             except np.linalg.LinAlgError:
                 pass
     ok = np.all(np.isfinite(x), axis=(1, 2))
+    change_all = np.full(rhs.shape, np.inf)
     mat, rhs, x_all, x = mat[ok], rhs[ok], x, x[ok]
     mat_l = mat.astype(np.longdouble)
     rhs_l = rhs.astype(np.longdouble)
     for _ in range(steps):
         residual = rhs_l - np.einsum("nij,njk->nik", mat_l, x.astype(np.longdouble))
-        x = (x.astype(np.longdouble) + np.linalg.solve(mat, residual.astype(float))).astype(float)
+        correction = np.linalg.solve(mat, residual.astype(float))
+        x = (x.astype(np.longdouble) + correction).astype(float)
+    change_all[ok] = np.abs(correction)
     x_all[ok] = x
-    return x_all
+    return x_all, change_all
 
 
 class BatchEvaluator:
@@ -256,10 +280,19 @@ class BatchEvaluator:
         """Validated ``{slot: {symbol: 1-D array}}`` and the batch size."""
         out: dict[str, dict[str, np.ndarray]] = {}
         if isinstance(values, Mapping):
+            unknown = sorted(set(values) - set(self.trees))
+            if unknown:
+                raise ValueError(
+                    f"values given for {unknown[0]!r}, which is not a variable location of this evaluator "
+                    f"(variable: {', '.join(self.trees) or 'none'})"
+                )
             for slot, tree in self.trees.items():
                 if slot not in values:
                     raise ValueError(f"missing values for absorber location {slot!r}")
                 out[slot] = dict(values[slot])
+                for sym, v in out[slot].items():
+                    if np.ndim(v) > 1:
+                        raise ValueError(f"values of {slot}.{sym} must be a scalar or a 1-D array")
         else:
             arr = np.asarray(values, dtype=float)
             if arr.ndim == 1:
@@ -334,9 +367,8 @@ class BatchEvaluator:
         Returns
         -------
         BatchIndices
-            A design the fast path cannot certify as stable is recomputed
-            by the state-space path; one that is truly not asymptotically
-            stable gets ``inf`` (with a ``RuntimeWarning``).
+            A design that is not asymptotically stable (exact Routh test)
+            gets ``inf``, with a ``RuntimeWarning``.
         """
         by_slot, count = self._values_by_slot(values)
         keys = ["J1", "J3"] + (["Jm"] if self.has_gap else []) + (["Jm_H2"] if self.has_gap and self.with_jm_h2 else [])
@@ -346,31 +378,39 @@ class BatchEvaluator:
             chunk = {slot: {sym: v[rows] for sym, v in vals.items()} for slot, vals in by_slot.items()}
             for key, arr in self._evaluate_chunk(chunk, rows.stop - rows.start).items():
                 result[key][rows] = arr
-        bad = np.zeros(count, dtype=bool)
+        uncertain = np.zeros(count, dtype=bool)
         for key in keys:
-            bad |= ~np.isfinite(result[key])
-        if bad.any():
-            self._exact_fallback(np.flatnonzero(bad), by_slot, result)
+            uncertain |= ~np.isfinite(result[key])
+        if uncertain.any():
+            self._resolve(np.flatnonzero(uncertain), by_slot, result)
         return BatchIndices(
             J1=result["J1"], J3=result["J3"], Jm=result.get("Jm"), Jm_H2=result.get("Jm_H2")
         )
 
     def _evaluate_chunk(self, by_slot, count: int) -> dict[str, np.ndarray]:
+        """Indices of one chunk; NaN marks a design the fast path leaves open."""
         polys = self._polynomials(by_slot, count)
         den = polys["den"]
         n = den.shape[1] - 1
         outputs = ["acceleration", "tyre_force"] + (["gap"] if (self.has_gap and self.with_jm_h2) else [])
         num = np.zeros((count, len(outputs), n))
         for i, name in enumerate(outputs):
+            if polys[name][:, n:].any():  # cannot happen for passive networks
+                raise ArithmeticError(f"{name} transfer function is not strictly proper")
             c = polys[name][:, :n]
             num[:, i, : c.shape[-1]] = c
         with np.errstate(all="ignore"):
             h2 = h2_squared(num, den)
-            h2[~routh_stable(den) | np.any(h2 <= 0, axis=1)] = np.nan  # -> exact path
+            certified = routh_stable(den)
+            # nearly undamped modes: decide stability, and solve, exactly
+            for r in np.flatnonzero(~certified | np.any(np.isnan(h2), axis=1)):
+                certified[r] = is_hurwitz(den[r])
+                h2[r] = h2_squared_exact(num[r], den[r]) if certified[r] else np.inf
+            h2[certified & np.any(h2 <= 0, axis=1)] = np.nan  # -> state-space route
             indices = self.road.h2_scale * np.sqrt(h2)
         out = {"J1": indices[:, 0], "J3": indices[:, 1]}
         if self.has_gap:
-            out["Jm"] = self._jm(polys["gap"], den)
+            out["Jm"] = np.where(certified, self._jm(polys["gap"], den), np.inf)
             if self.with_jm_h2:
                 out["Jm_H2"] = indices[:, 2]
         return out
@@ -399,8 +439,12 @@ class BatchEvaluator:
             self._vander_cache[terms] = self._x[None, :] ** np.arange(terms)[:, None]
         return self._vander_cache[terms]
 
-    def _exact_fallback(self, rows: np.ndarray, by_slot, result: dict[str, np.ndarray]) -> None:
+    def _resolve(self, rows: np.ndarray, by_slot, result: dict[str, np.ndarray]) -> None:
+        """Warn about unstable designs (inf) and recompute the NaN ones."""
+        unstable = [r for r in rows if np.isinf(result["J1"][r])]
         for r in rows:
+            if np.isinf(result["J1"][r]):
+                continue
             absorbers = {
                 slot: Absorber(self.layout_names[slot], self.trees[slot], {sym: float(v[r]) for sym, v in vals.items()})
                 for slot, vals in by_slot.items()
@@ -410,8 +454,9 @@ class BatchEvaluator:
                 res = state_space_indices(self.base.replace(**absorbers), self.model, self.road, self._jm_omega)
             for key, arr in result.items():
                 arr[r] = getattr(res, key)
-        unstable = int(np.sum(~np.isfinite(result["J1"][rows])))
+            if math.isinf(res.J1):
+                unstable.append(r)
         if unstable:
             warnings.warn(
-                f"{unstable} design(s) not asymptotically stable: indices set to inf", RuntimeWarning, stacklevel=3
+                f"{len(unstable)} design(s) not asymptotically stable: indices set to inf", RuntimeWarning, stacklevel=3
             )

@@ -18,6 +18,8 @@ import math
 import sys
 from typing import Callable, Sequence
 
+import numpy as np
+
 from .indices import evaluate
 from .model import MODELS, Design, build_model
 from .networks import parse_absorber_spec
@@ -80,9 +82,12 @@ def _cmd_indices(args: argparse.Namespace) -> int:
         rotor_bush=parse_absorber_spec(args.rotor_bush),
     )
     result = evaluate(design, model, road, method=args.method)
+    finite = all(v is None or math.isfinite(v) for v in (result.J1, result.J3, result.Jm))
     if args.json:
-        print(json.dumps({"J1": result.J1, "J3": result.J3, "Jm": result.Jm}))
-        return 0
+        # JSON has no infinity: an unstable design prints null and exits 1
+        shown = {key: getattr(result, key) for key in ("J1", "J3", "Jm")}
+        print(json.dumps({k: (v if v is not None and math.isfinite(v) else None) for k, v in shown.items()}))
+        return 0 if finite else 1
     print(f"model {model.name}, V = {road.speed_kmh:g} km/h, kappa = {road.kappa:g} m^3/cycle")
     for slot in model.slots:
         print(f"  {slot:<12} {design[slot].spec()}")
@@ -93,7 +98,7 @@ def _cmd_indices(args: argparse.Namespace) -> int:
     width = max(len(r[1]) for r in rows)
     for key, label, value, unit, factor in rows:
         print(f"{key:<6} {label:<{width}}  {value * factor:12.6g} {unit}")
-    return 0
+    return 0 if finite else 1
 
 
 def _setup_indices(sub: argparse._SubParsersAction) -> None:
@@ -139,6 +144,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         return int(args.func(args) or 0)
+    except np.linalg.LinAlgError:  # a numerical failure is not bad input
+        raise
     except (ValueError, KeyError) as exc:  # bad input: one line, status 2
         message = exc.args[0] if exc.args else str(exc)
         print(f"iwm: error: {message}", file=sys.stderr)

@@ -24,7 +24,7 @@ import numpy as np
 
 from .model import LumpedModel
 
-__all__ = ["Poly", "multilinear_transfer_polynomials"]
+__all__ = ["Poly", "multilinear_transfer_polynomials", "is_hurwitz", "h2_squared_exact"]
 
 Poly = tuple  # ascending tuple of Fractions
 
@@ -104,7 +104,6 @@ def cofactor(matrix: list[list[Poly]], i: int, j: int) -> Poly:
 def _dynamic_stiffness(model: LumpedModel, unit_slots: tuple) -> list[list[Poly]]:
     n = model.n_masses
     M = model.mass_matrix
-    K = model.stiffness_matrix
     U = np.zeros((n, n))
     for slot in unit_slots:
         e = model.incidence(slot)
@@ -117,7 +116,6 @@ def _dynamic_stiffness(model: LumpedModel, unit_slots: tuple) -> list[list[Poly]
         for (r, c_), sign in (((link.a, link.a), 1), ((link.b, link.b), 1), ((link.a, link.b), -1), ((link.b, link.a), -1)):
             Kx[r][c_] += sign * kv
     Kx[model.tyre_node][model.tyre_node] += Fraction(model.tyre_stiffness)
-    del K
     out = []
     for r in range(n):
         row = []
@@ -189,3 +187,86 @@ def multilinear_transfer_polynomials(model: LumpedModel) -> dict:
             coeffs.append(np.array([float(v) for v in total]))
         result[name] = coeffs
     return result
+
+
+def is_hurwitz(coefficients) -> bool:
+    """Exact Routh test: do all roots of the polynomial have Re < 0?
+
+    Parameters
+    ----------
+    coefficients : sequence of float
+        Ascending coefficients (each float is taken as the exact rational it
+        represents, so the verdict is exact for the polynomial as given).
+
+    Returns
+    -------
+    bool
+        False if any root lies in the closed right half-plane (a zero in
+        the first column of the Routh array means a root on the imaginary
+        axis or in the right half-plane).
+    """
+    d = [Fraction(float(c)) for c in coefficients][::-1]  # descending
+    while d and d[0] == 0:
+        d.pop(0)
+    if len(d) < 2:
+        return len(d) == 1
+    if d[0] < 0:
+        d = [-c for c in d]
+    r0, r1 = d[0::2], d[1::2]
+    width = len(r0)
+    r1 = r1 + [Fraction(0)] * (width - len(r1))
+    for _ in range(len(d) - 1):
+        if r1[0] <= 0:
+            return False
+        ratio = r0[0] / r1[0]
+        nxt = [r0[j + 1] - ratio * r1[j + 1] for j in range(width - 1)] + [Fraction(0)]
+        r0, r1 = r1, nxt
+    return True
+
+
+def h2_squared_exact(numerators, denominator) -> list[float]:
+    """(1/2 pi) int |N/D|^2 dw for several numerators, in rational arithmetic.
+
+    The same spectral split as :func:`iwmlib.batch.h2_squared`,
+    N(s)N(-s) = D(s)X(-s) + D(-s)X(s), ||N/D||^2 = x_{n-1}/d_n, solved by
+    exact Gaussian elimination on the rationals the float coefficients
+    represent. A few milliseconds for degree 16: used for the rare designs
+    whose float system is too ill-conditioned (nearly undamped modes).
+
+    Parameters
+    ----------
+    numerators : sequence of sequences of float
+        Ascending coefficients of each numerator, degree below that of D.
+    denominator : sequence of float
+        Ascending coefficients of a Hurwitz D (see :func:`is_hurwitz`).
+    """
+    a = [Fraction(float(c)) for c in denominator]
+    n = len(a) - 1
+    M = [[Fraction(0)] * n for _ in range(n)]
+    for m in range(n):
+        for j in range(n):
+            if 0 <= 2 * m - j <= n:
+                M[m][j] = 2 * (-1) ** j * a[2 * m - j]
+    rhs = []
+    for num in numerators:
+        b = ([Fraction(float(c)) for c in num] + [Fraction(0)] * n)[:n]
+        rhs.append([sum((-1) ** (2 * m - i) * b[i] * b[2 * m - i] for i in range(max(0, 2 * m - n + 1), min(n, 2 * m + 1))) for m in range(n)])
+    for col in range(n):  # forward elimination, all right-hand sides at once
+        pivot = next(r for r in range(col, n) if M[r][col] != 0)
+        M[col], M[pivot] = M[pivot], M[col]
+        for r in rhs:
+            r[col], r[pivot] = r[pivot], r[col]
+        for row in range(col + 1, n):
+            if M[row][col]:
+                f = M[row][col] / M[col][col]
+                for j in range(col, n):
+                    M[row][j] -= f * M[col][j]
+                for r in rhs:
+                    r[row] -= f * r[col]
+    out = []
+    for r in rhs:
+        x = [Fraction(0)] * n
+        for i in reversed(range(n)):
+            x[i] = (r[i] - sum(M[i][j] * x[j] for j in range(i + 1, n))) / M[i][i]
+        out.append(float(x[n - 1] / a[n]))
+    return out

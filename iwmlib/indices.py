@@ -8,8 +8,11 @@ transfer function from road velocity w = s x0 to an output:
 * Jm = sqrt(2 pi V kappa dw sum_{w=w1}^{w2} |(1/s) T_{x0->(x33-x32)}(j w)|^2),
   magnetic gap deformation [m], the paper's one-sided Riemann sum over
   0 <= w <= 50 pi rad/s (25 Hz) in steps of 0.1 rad/s, exactly as written;
-* Jm,H2 = 2 pi sqrt(kappa V) ||(1/s) T_{x0->(x33-x32)}||_2 [m], the same
-  output over the full band (it includes the bearing modes above 25 Hz).
+* Jm,H2 = 2 pi sqrt(kappa V) ||(1/s) T_{x0->(x33-x32)}||_2 [m], the RMS
+  gap deformation over the full band (it includes the bearing modes above
+  25 Hz). Because the paper's sum for Jm is one-sided (0 <= w, not
+  -w2 <= w <= w2), Jm taken over the whole band would be Jm,H2 / sqrt(2),
+  and the band-limited RMS of the gap is sqrt(2) Jm.
 
 Here ||F||_2^2 = (1/2 pi) integral |F(j w)|^2 dw over the whole real line.
 This module evaluates one design exactly from its state-space realisation
@@ -109,10 +112,11 @@ def evaluate(
         Frequencies of the Jm sum [rad/s], uniformly spaced; the paper's
         grid (:func:`jm_grid`) by default.
     method : {"polynomial", "state-space"}
-        ``"polynomial"`` (default): the exact rational transfer functions of
+        ``"polynomial"`` (default): the rational transfer functions of
         :mod:`iwmlib.batch`, H2 norms in closed form, the most accurate.
         ``"state-space"``: Lyapunov equation for the H2 norms and a dense
-        frequency response for Jm; an independent second method.
+        frequency response for Jm; an independent second method, less
+        accurate on stiff designs (see :meth:`StateSpace.h2_squared`).
 
     Returns
     -------
@@ -123,6 +127,9 @@ def evaluate(
     design = design or Design()
     model = model or iwm_model()
     road = road or Road()
+    batch = [slot for slot in model.slots if design[slot].is_batch]
+    if batch:
+        raise ValueError(f"evaluate takes one design, but the {batch[0]} has arrays of values; use iwmlib.batch")
     if method == "state-space":
         return state_space_indices(design, model, road, jm_omega)
     if method != "polynomial":
@@ -165,6 +172,8 @@ def jm_step(omega: np.ndarray) -> float:
     omega = np.asarray(omega, dtype=float)
     if omega.ndim != 1 or len(omega) == 0:
         raise ValueError("the Jm grid must be a non-empty 1-D array of frequencies")
+    if not np.all(np.isfinite(omega)) or omega[0] < 0:
+        raise ValueError("the Jm grid frequencies must be finite and non-negative")
     if len(omega) == 1:
         return JM_DOMEGA
     steps = np.diff(omega)

@@ -338,10 +338,18 @@ class StateSpace:
         """Eigenvalues of A [rad/s]."""
         return np.linalg.eigvals(self.A)
 
-    def is_stable(self, rtol: float = 1e-13) -> bool:
-        """True if every pole has real part below -rtol * (largest |pole|)."""
+    def is_stable(self, rtol: float = 1e-12) -> bool:
+        """True if every pole p has Re(p) < -rtol |p| (rtol: a damping ratio).
+
+        The test is per pole, so a slow, very lightly damped mode counts as
+        stable down to a damping ratio of ``rtol``. Eigenvalues of a stiff
+        A carry absolute errors of about eps ||A||, so a mode damped less
+        than that cannot be told from an undamped one by this route;
+        :class:`iwmlib.batch.BatchEvaluator` decides those by an exact
+        Routh test instead.
+        """
         poles = self.poles()
-        return bool(np.all(poles.real < -rtol * max(1.0, np.abs(poles).max())))
+        return bool(np.all(poles.real < -rtol * np.abs(poles)))
 
     def frequency_response(self, omega: np.ndarray) -> np.ndarray:
         """G(j omega) for every output, shape (p, len(omega)).
@@ -360,9 +368,14 @@ class StateSpace:
         """Squared H2 norm of each output, by the controllability Gramian.
 
         Solves A P + P A^T + B B^T = 0 (Bartels-Stewart,
-        :func:`scipy.linalg.solve_continuous_lyapunov`); ||C_i||^2 = C_i P C_i^T.
-        A system that is not asymptotically stable gives ``inf`` for every
-        output, with a ``RuntimeWarning``.
+        :func:`scipy.linalg.solve_continuous_lyapunov`, after balancing);
+        ||C_i||^2 = C_i P C_i^T. Backward stable, but on stiff designs (very
+        stiff bearings or networks, poles spread over many decades) the
+        small entries of P lose digits: expect ~1e-10 relative near the
+        benchmark and worse in the corners of the design space (the
+        polynomial route of :mod:`iwmlib.batch` is the accurate one). A system
+        that is not asymptotically stable gives ``inf`` for every output,
+        with a ``RuntimeWarning``.
         """
         if not self.is_stable():
             warnings.warn("system is not asymptotically stable: H2 norms are infinite", RuntimeWarning, stacklevel=2)

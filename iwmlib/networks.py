@@ -48,7 +48,6 @@ __all__ = [
     "LAYOUT_DESCRIPTIONS",
     "PARALLEL_SPRING_LAYOUTS",
     "absorber",
-    "layout",
     "parse_absorber_spec",
     "symbols",
     "admittance",
@@ -174,11 +173,15 @@ def removable_symbols(tree: Network) -> frozenset[str]:
     """Symbols of springs in parallel with the rest of the whole network.
 
     Such a spring may be given the value 0 (the branch is then removed); any
-    other element must be positive.
+    other element must be positive. A symbol that also names another
+    element of the tree is not removable.
     """
-    if isinstance(tree, Parallel):
-        return frozenset(ch.symbol for ch in tree.children if isinstance(ch, Spring))
-    return frozenset()
+    if not isinstance(tree, Parallel):
+        return frozenset()
+    counts: dict[str, int] = {}
+    for element in _walk(tree):
+        counts[element.symbol] = counts.get(element.symbol, 0) + 1
+    return frozenset(ch.symbol for ch in tree.children if isinstance(ch, Spring) and counts[ch.symbol] == 1)
 
 
 # --------------------------------------------------------------------------
@@ -233,6 +236,9 @@ def rational(tree: Network, values: Mapping[str, object]) -> tuple[np.ndarray, n
         dimensions first. Common factors of s that the series/parallel
         algebra creates (e.g. two springs in parallel) are cancelled, and a
         spring of value exactly 0 in parallel with the rest is removed.
+        Other common factors are *not* cancelled: two identical k-b branches
+        in parallel keep a factor b s^2 + k, an undamped internal mode that
+        the indices then report as not asymptotically stable (``inf``).
     """
     _check_tree(tree)
     batch = np.broadcast_shapes(*(np.shape(values[sym]) for sym in symbols(tree)))
@@ -314,6 +320,8 @@ class Absorber:
 
     def __post_init__(self) -> None:
         _check_tree(self.tree)
+        if self.name in LAYOUTS and self.tree != LAYOUTS[self.name]:
+            raise ValueError(f"the tree given does not have the topology of layout {self.name} ({LAYOUT_DESCRIPTIONS[self.name]})")
         object.__setattr__(self, "values", _validated_values(self.name, self.tree, self.values))
 
     def admittance(self, s: object) -> np.ndarray:
@@ -385,8 +393,6 @@ def absorber(layout_name: str, **values: object) -> Absorber:
     return Absorber(layout_name, tree, values)
 
 
-layout = absorber
-
 
 def parse_absorber_spec(spec: str) -> Absorber:
     """Parse ``"LAYOUT:k=...,c=...,b=..."`` into an :class:`Absorber`.
@@ -405,14 +411,11 @@ def parse_absorber_spec(spec: str) -> Absorber:
         sym, eq, text = item.partition("=")
         if not eq or not sym.strip():
             raise ValueError(f"expected NAME=VALUE in {spec!r}, got {item!r}")
+        if sym.strip() in values:
+            raise ValueError(f"element {sym.strip()!r} is given twice in {spec!r}")
         try:
             values[sym.strip()] = float(text)
         except ValueError:
             raise ValueError(f"value of {sym.strip()!r} in {spec!r} is not a number: {text!r}") from None
     return absorber(name, **values)
-
-
-def default_damper(c: float) -> Absorber:
-    """The benchmark absorber: a plain damper of ``c`` [N s/m]."""
-    return absorber("I-1", c=c)
 

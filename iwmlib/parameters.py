@@ -32,6 +32,8 @@ def check_positive_finite(name: str, value: Any) -> float:
     value : float
         Value to check; must be a finite real number > 0.
     """
+    if isinstance(value, (bool, str, bytes)):
+        raise ValueError(f"{name} must be a number, got {value!r}")
     try:
         number = float(value)
     except (TypeError, ValueError):

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["mul", "add", "scale", "cancel_common_s", "mirror", "even_part_in_square"]
+__all__ = ["mul", "add", "scale", "cancel_common_s", "mirror"]
 
 
 def mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -62,12 +62,3 @@ def mirror(a: np.ndarray) -> np.ndarray:
     a = np.asarray(a, dtype=float)
     return a * (-1.0) ** np.arange(a.shape[-1])
 
-
-def even_part_in_square(a: np.ndarray) -> np.ndarray:
-    """Coefficients of |a(j w)|^2 as a polynomial in x = w^2.
-
-    ``a(s) a(-s)`` is even in s; substituting s^2 = -x gives a polynomial in
-    x whose value at x = w^2 is |a(j w)|^2 for real coefficients.
-    """
-    sq = mul(a, mirror(a))[..., ::2]
-    return sq * (-1.0) ** np.arange(sq.shape[-1])

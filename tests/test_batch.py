@@ -70,6 +70,54 @@ def test_random_designs_batch_vs_state_space(seed):
             assert getattr(res, name)[i] == pytest.approx(getattr(ss, name), rel=1e-6), (layouts, name)
 
 
+OPTIMISER_BOUNDS = {"k": (2.0, 8.0), "c": (1.0, 6.0), "b": (-1.0, 5.0)}  # log10, iwmlib.optimise defaults
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_corner_designs_float_solve_matches_exact_solve(seed):
+    """Within the optimiser's bounds, corners included, the float H2 solve
+    (with refinement, and the exact fallback for the ill-conditioned) equals
+    an exact rational solve of the same system, and stable designs are
+    never reported unstable."""
+    from iwmlib.exact import h2_squared_exact, is_hurwitz
+
+    rng = np.random.default_rng(seed)
+    layouts = dict(zip(("strut", "stator_bush", "rotor_bush"), rng.choice(list(LAYOUTS), 3)))
+    ev = BatchEvaluator(layouts=layouts)
+    u = rng.uniform(0, 1, (60, len(ev.parameter_names)))
+    u = np.where(rng.uniform(0, 1, u.shape) < 0.4, np.round(u), u)  # corners
+    cols = []
+    for i, name in enumerate(ev.parameter_names):
+        lo, hi = OPTIMISER_BOUNDS[name[-1]]
+        fixed_zero = name.endswith(".k") and layouts[name.split(".")[0]] in ("III-1", "III-8")
+        cols.append(np.zeros(len(u)) if fixed_zero else 10 ** (lo + u[:, i] * (hi - lo)))
+    X = np.column_stack(cols)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        res = ev(X)
+    polys = ev.polynomials(X)
+    den = polys["den"]
+    n = den.shape[1] - 1
+    for r in range(len(X)):
+        if not is_hurwitz(den[r]):
+            assert np.isinf(res.J1[r])
+            continue
+        nums = [polys[name][r, :n] for name in ("acceleration", "tyre_force")]
+        exact = Road().h2_scale * np.sqrt(h2_squared_exact(nums, den[r]))
+        assert res.J1[r] == pytest.approx(exact[0], rel=1e-8)
+        assert res.J3[r] == pytest.approx(exact[1], rel=1e-8)
+
+
+def test_values_for_a_slot_that_is_not_variable_are_refused():
+    ev = BatchEvaluator(layouts={"strut": "III-4"})
+    with pytest.raises(ValueError, match="'stator_bush', which is not a variable location"):
+        ev({"strut": {"b": 1.0, "k": 1e4, "c": 1e3}, "stator_bush": {"c": 1.0}})
+    with pytest.raises(ValueError, match="scalar or a 1-D array"):
+        ev({"strut": {"b": np.ones((2, 2)), "k": 1e4, "c": 1e3}})
+    with pytest.raises(ValueError, match="different lengths"):
+        ev({"strut": {"b": np.ones(2), "k": np.ones(3), "c": 1e3}})
+
+
 def test_mapping_input_fixed_slots_and_chunks():
     ev = BatchEvaluator(layouts={"strut": "III-4"})
     assert ev.parameter_names == ("strut.b", "strut.k", "strut.c")
@@ -111,6 +159,14 @@ def test_quarter_car_batch_has_no_jm():
 def test_bad_input(kwargs, values, message):
     with pytest.raises(ValueError, match=message):
         BatchEvaluator(**kwargs)(values)
+
+
+def test_exact_routh_test():
+    from iwmlib.exact import is_hurwitz
+
+    assert is_hurwitz(np.poly([-1e-9 + 0.03j, -1e-9 - 0.03j, -2.0, -5e4])[::-1].real)
+    assert not is_hurwitz([1.0, 0.0, 1.0])  # s^2 + 1
+    assert not is_hurwitz(np.poly([1e-12 + 3j, 1e-12 - 3j, -1.0])[::-1].real)
 
 
 def test_routh_test():

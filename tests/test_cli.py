@@ -49,6 +49,20 @@ def test_bad_input_is_one_line_and_exit_2(capsys, argv, message):
     assert err.count("\n") == 1 and message in err and err.startswith("iwm: error:")
 
 
-def test_console_script_entry_point():
+def test_unstable_design_prints_null_and_exits_1(capsys, monkeypatch):
+    import iwmlib.cli as cli
+    from iwmlib.indices import Indices
+
+    monkeypatch.setattr(cli, "evaluate", lambda *a, **k: Indices(float("inf"), float("inf"), float("inf"), float("inf")))
+    code, out, _ = run(capsys, "indices", "--json")
+    assert code == 1 and json.loads(out) == {"J1": None, "J3": None, "Jm": None}
+
+
+def test_console_script_is_declared_and_runs():
+    import tomllib
+    from pathlib import Path
+
+    project = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())
+    assert project["project"]["scripts"]["iwm"] == "iwmlib.cli:main"
     proc = subprocess.run([sys.executable, "-m", "iwmlib.cli", "indices", "--json"], capture_output=True, text=True)
     assert proc.returncode == 0 and "J1" in proc.stdout

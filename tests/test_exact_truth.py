@@ -14,6 +14,9 @@ CASES = [
     (("III-4", 3e4, 4e3, 200.0), ("III-2", 1e5, 800.0, 30.0), ("III-5", 2e5, 2e3, 10.0)),
     # stiff corner: internal modes near 1e3-1e4 rad/s, very light damping
     (("III-7", 6.1e6, 35.0, 4.2), ("III-2", 2.3e7, 14.0, 310.0), ("III-6", 7.7e2, 9.1e4, 1.3)),
+    # nearly undamped slow mode (Re p ~ -2e-14 rad/s): the float H2 system is
+    # singular to working precision, the exact fallback decides
+    (("III-7", 100.0, 1e6, 0.1), ("III-5", 100.0, 10.0, 1e5), ("III-5", 100.0, 10.0, 1e5)),
 ]
 
 
@@ -24,7 +27,7 @@ def _absorber(layout, k, c, b):
     return absorber(layout, **{sym: values[sym] for sym in symbols(LAYOUTS[layout])})
 
 
-@pytest.mark.parametrize("case", CASES, ids=["benchmark", "inerters", "stiff"])
+@pytest.mark.parametrize("case", CASES, ids=["benchmark", "inerters", "stiff", "nearly-undamped"])
 def test_polynomial_route_is_exact_to_rounding(case):
     road = Road()
     truth = exact_truth.indices(VehicleParameters().as_dict(), *case, road.speed, road.kappa)
@@ -33,4 +36,5 @@ def test_polynomial_route_is_exact_to_rounding(case):
     other = evaluate(design, road=road, method="state-space")
     for name in ("J1", "J3", "Jm", "Jm_H2"):
         assert getattr(mine, name) == pytest.approx(truth[name], rel=1e-12), name
-        assert getattr(other, name) == pytest.approx(truth[name], rel=1e-5), name
+        if case[0][2] != 1e6:  # the Lyapunov route cannot resolve the nearly undamped mode
+            assert getattr(other, name) == pytest.approx(truth[name], rel=1e-5), name

@@ -194,6 +194,21 @@ def test_undamped_design_is_inf_with_a_warning():
         assert math.isinf(res.J1) and math.isinf(res.J3)
 
 
+def test_jm_over_the_full_band_is_jm_h2_over_sqrt2():
+    """The paper's sum is one-sided: over all frequencies it is Jm,H2/sqrt(2)."""
+    full = evaluate(jm_omega=np.arange(0, 2e5, 0.1))
+    assert full.Jm * math.sqrt(2) == pytest.approx(full.Jm_H2, rel=1e-6)
+
+
+def test_one_design_only_and_valid_grid():
+    with pytest.raises(ValueError, match="takes one design"):
+        evaluate(Design(strut=absorber("I-1", c=np.array([1e3, 5e3]))))
+    with pytest.raises(ValueError, match="non-negative"):
+        evaluate(jm_omega=np.arange(-1.0, 1.0, 0.1))
+    with pytest.raises(ValueError, match="uniformly spaced"):
+        evaluate(jm_omega=np.array([0.0, 0.1, 0.3]))
+
+
 def test_unknown_method():
     with pytest.raises(ValueError, match="unknown method"):
         evaluate(method="guess")

@@ -108,6 +108,23 @@ def test_bad_specs(spec, message):
         parse_absorber_spec(spec)
 
 
+def test_name_must_match_topology_and_keys_unique():
+    from iwmlib.networks import Absorber
+
+    with pytest.raises(ValueError, match="topology of layout III-2"):
+        Absorber("III-2", LAYOUTS["III-4"], {"k": 1.0, "c": 1.0, "b": 1.0})
+    with pytest.raises(ValueError, match="given twice"):
+        parse_absorber_spec("III-2:k=1e4,c=3000,b=150,k=2e4")
+
+
+def test_a_repeated_symbol_is_not_removable():
+    tree = Parallel(Spring("k"), Series(Spring("k"), Damper("c")))
+    with pytest.raises(ValueError, match="must be positive"):
+        from iwmlib.networks import Absorber
+
+        Absorber("custom", tree, {"k": 0.0, "c": 1.0})
+
+
 def test_spec_round_trip():
     a = parse_absorber_spec("III-2:k=2e4,c=3000,b=150")
     assert a.values == {"k": 2e4, "c": 3000.0, "b": 150.0}

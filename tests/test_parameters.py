@@ -24,7 +24,7 @@ def test_every_field_has_provenance_and_description():
 
 
 @pytest.mark.parametrize("field", list(VehicleParameters().as_dict()))
-@pytest.mark.parametrize("bad", [-1.0, 0.0, math.nan, math.inf, "heavy"])
+@pytest.mark.parametrize("bad", [-1.0, 0.0, math.nan, math.inf, "heavy", "60", True, None])
 def test_invalid_parameter_names_the_field(field, bad):
     with pytest.raises(ValueError, match=field):
         VehicleParameters(**{field: bad})
