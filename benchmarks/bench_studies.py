@@ -1,0 +1,87 @@
+"""Wall time of every study of a profile, and optimiser throughput.
+
+Run on demand: ``python benchmarks/bench_studies.py`` (full profile, a fresh
+temporary results directory, all CPUs). Prints one JSON object:
+``studies`` (per study: wall time, records, optimisations computed,
+evaluations, evaluations per second of optimiser time), ``total_wall_s``,
+``evaluations``, ``evaluations_per_s`` (total evaluations / total wall time
+of the optimisations computed in this run) and the machine's CPU count.
+Target for the full profile on a 2-core machine: at most 15 minutes.
+
+``--results-dir results`` keeps the results (and reuses what is already
+cached there, which then is not re-timed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from iwmlib.studies import PROFILES, STUDIES, format_summary, run_study  # noqa: E402
+
+
+def _cached_keys(results_dir: Path) -> set[str]:
+    cache = results_dir / "cache"
+    return {p.stem for p in cache.glob("*.json")} if cache.is_dir() else set()
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--profile", choices=PROFILES, default="full")
+    parser.add_argument("--method", choices=("fast", "paper"), default="fast")
+    parser.add_argument("--jobs", type=int, default=None, help="parallel workers (default: all CPUs)")
+    parser.add_argument("--results-dir", default=None, help="keep results here (default: a fresh temporary directory)")
+    parser.add_argument("--studies", default=",".join(STUDIES), help="comma-separated studies (default: all)")
+    parser.add_argument("--summary", action="store_true", help="also print each study's summary table (to stderr)")
+    args = parser.parse_args(argv)
+    names = [n.strip() for n in args.studies.split(",") if n.strip()]
+
+    with tempfile.TemporaryDirectory(prefix="iwm-bench-") as tmp:
+        results_dir = Path(args.results_dir) if args.results_dir else Path(tmp)
+        report: dict = {"profile": args.profile, "method": args.method, "cpus": os.cpu_count(), "studies": {}}
+        started = time.perf_counter()
+        for name in names:
+            before = _cached_keys(results_dir)
+            t0 = time.perf_counter()
+            records = run_study(name, args.profile, method=args.method, n_jobs=args.jobs, results_dir=results_dir, progress=False)
+            wall = time.perf_counter() - t0
+            new = _cached_keys(results_dir) - before
+            computed = {}
+            for directory in (results_dir / "cache",):
+                for key in new:
+                    with open(directory / f"{key}.json", encoding="utf-8") as handle:
+                        computed[key] = json.load(handle)
+            evaluations = sum(rec["evaluations"] for rec in computed.values())
+            cpu = sum(rec["wall_time_s"] for rec in computed.values())
+            report["studies"][name] = {
+                "wall_s": round(wall, 2),
+                "records": len(records),
+                "optimisations_computed": len(computed),
+                "evaluations": evaluations,
+                "optimiser_time_s": round(cpu, 2),
+                "evaluations_per_optimiser_s": round(evaluations / cpu) if cpu else None,
+            }
+            if args.summary:
+                print(f"== {name}\n{format_summary(name, records)}", file=sys.stderr, flush=True)
+        total = time.perf_counter() - started
+        evaluations = sum(s["evaluations"] for s in report["studies"].values())
+        report.update(
+            total_wall_s=round(total, 2),
+            total_wall_min=round(total / 60, 2),
+            evaluations=evaluations,
+            evaluations_per_s=round(evaluations / total) if total else None,
+            results_dir=str(results_dir) if args.results_dir else None,
+        )
+    print(json.dumps(report, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

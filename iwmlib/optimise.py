@@ -1,0 +1,876 @@
+"""Constrained optimisation of absorber element values (paper Sec. 2.4).
+
+A :class:`Problem` minimises one index (J1, J3 or Jm) over the element
+values of the absorbers at chosen locations, each with a chosen layout,
+subject to the other two indices staying at or below their default values
+(Eq. 7, computed for the problem's vehicle and road). The Jm limit may be
+raised by a fraction (``relaxation``) or removed (``relaxation=None``).
+
+* Element values are searched in log10 space between :class:`Bounds`.
+* The parallel springs k2, k31, k32 are not variables (static stiffness is
+  unchanged); layouts III-1 and III-8, whose spring is in parallel with the
+  whole network, have that spring fixed to 0 (removed).
+* Two methods share one interface (:func:`optimise`):
+
+  ``"paper"``
+      the paper's cascade: particle swarm (pymoo PSO) from log-spaced
+      initial particles, then pattern search (pymoo Hooke-Jeeves), then
+      Nelder-Mead (scipy);
+  ``"fast"``
+      differential evolution (scipy, vectorised over the population)
+      followed by an SLSQP polish with batched central-difference
+      gradients, from the best few distinct members.
+
+* Constraints are handled by feasibility rules (Deb 2000): a feasible point
+  scores its objective, an infeasible one a constant larger than any
+  feasible score plus its violation, so every feasible point beats every
+  infeasible one. Every evaluated point within the bounds that meets the
+  constraints (with a margin of :data:`FEASIBILITY_MARGIN` in log10) is a
+  candidate; the best one is the result.
+* The result is evaluated again, independently of the optimiser, with
+  :func:`iwmlib.evaluate` (``method="polynomial"``, a fresh evaluator) and
+  cross-checked with the state-space route. A point that fails a limit in
+  that re-evaluation is never reported; if no candidate passes, or the best
+  one is worse than the default design, the default design (always
+  feasible, no improvement) is reported and the record says so
+  (``fallback: "default"``; ``search_best`` keeps the search's own best).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import warnings
+from dataclasses import asdict, dataclass, field
+from typing import Any, Iterable, Mapping, Sequence
+
+import numpy as np
+import scipy.optimize
+from scipy.stats import qmc
+from threadpoolctl import threadpool_limits
+
+from .batch import BatchEvaluator
+from .indices import Indices, evaluate
+from .model import SLOTS, Design, iwm_model
+from .networks import LAYOUTS, PARALLEL_SPRING_LAYOUTS, absorber, symbols
+from .parameters import Road, VehicleParameters, check_positive_finite
+
+__all__ = [
+    "OBJECTIVES",
+    "METHODS",
+    "INDEX_NAMES",
+    "SCHEMA_VERSION",
+    "FEASIBILITY_MARGIN",
+    "CROSSCHECK_RTOL",
+    "Bounds",
+    "Budget",
+    "DEFAULT_BUDGETS",
+    "Problem",
+    "OptimisationResult",
+    "optimise",
+    "algorithm_settings",
+    "default_design_indices",
+    "design_from_record",
+    "seed_from_record",
+]
+
+#: Indices that can be minimised.
+OBJECTIVES: tuple[str, ...] = ("J1", "J3", "Jm")
+#: Optimisation methods.
+METHODS: tuple[str, ...] = ("fast", "paper")
+#: Indices of a record, SI units: J1 [m/s^2], J3 [N], Jm [m], Jm_H2 [m].
+INDEX_NAMES: tuple[str, ...] = ("J1", "J3", "Jm", "Jm_H2")
+#: Version of the optimiser and its record format; part of every cache key.
+SCHEMA_VERSION = "iwm-optimise-2"
+#: A candidate must satisfy log10(J / limit) <= -FEASIBILITY_MARGIN in the
+#: optimiser's own evaluation (a relative margin of about 2.3e-10), so that
+#: rounding cannot push it over a limit in the independent re-evaluation.
+FEASIBILITY_MARGIN = 1e-10
+#: Margin of the constraints in the SLSQP polish (it may end a little
+#: outside its own constraints; this keeps it inside the candidates' margin).
+_SEARCH_MARGIN = 1e-9
+#: Largest relative disagreement expected between the polynomial and the
+#: state-space evaluation of a reported design (recorded as ``crosscheck_ok``;
+#: a larger one gives a warning). Feasibility is judged by the polynomial
+#: route: it agrees with the tests' independent quadrature oracle to ~1e-14,
+#: whereas the float64 Lyapunov solve of the state-space route loses digits
+#: on stiff designs (a spring of 1e8 N/m with an inertance of 0.1 kg: J1 off
+#: by up to ~4e-6).
+CROSSCHECK_RTOL = 1e-5
+#: A constraint whose relative slack is below this is reported as active.
+ACTIVE_RTOL = 1e-4
+#: Score offset of infeasible points (log10 units; any feasible score is smaller).
+_INFEASIBLE = 1e3
+_FD_STEP = 1e-6  # central differences in log10 space
+_PS_INIT_DELTA = 0.05  # first pattern-search step, fraction of each log10 range
+_SIMPLEX_STEP = 0.05  # Nelder-Mead initial simplex edge [log10]
+
+
+# --------------------------------------------------------------------------
+# inputs
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """Search bounds of the element values (searched in log10 space).
+
+    Parameters
+    ----------
+    k : (float, float)
+        Stiffness bounds [N/m].
+    c : (float, float)
+        Damping bounds [N s/m].
+    b : (float, float)
+        Inertance bounds [kg].
+
+    Raises
+    ------
+    ValueError
+        If a bound is not a positive finite number or low >= high.
+    """
+
+    k: tuple[float, float] = (1e2, 1e8)
+    c: tuple[float, float] = (1e1, 1e6)
+    b: tuple[float, float] = (1e-1, 1e5)
+
+    def __post_init__(self) -> None:
+        for sym, unit in (("k", "N/m"), ("c", "N s/m"), ("b", "kg")):
+            pair = getattr(self, sym)
+            if isinstance(pair, (str, bytes)) or not hasattr(pair, "__len__") or len(pair) != 2:
+                raise ValueError(f"bounds of {sym} must be a pair (low, high) [{unit}], got {pair!r}")
+            low = check_positive_finite(f"lower bound of {sym}", pair[0])
+            high = check_positive_finite(f"upper bound of {sym}", pair[1])
+            if not low < high:
+                raise ValueError(f"bounds of {sym} need low < high, got ({low!r}, {high!r}) [{unit}]")
+            object.__setattr__(self, sym, (low, high))
+
+    def log10(self, symbol: str) -> tuple[float, float]:
+        """(log10 low, log10 high) of element ``symbol`` ('k', 'c' or 'b')."""
+        low, high = getattr(self, symbol)
+        return math.log10(low), math.log10(high)
+
+    def as_dict(self) -> dict[str, list[float]]:
+        """``{"k": [low, high], "c": [...], "b": [...]}`` in SI units."""
+        return {sym: list(getattr(self, sym)) for sym in ("k", "c", "b")}
+
+
+def _positive_int(name: str, value: Any) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise ValueError(f"budget {name} must be a positive integer, got {value!r}")
+    if value < 1:
+        raise ValueError(f"budget {name} must be a positive integer, got {value!r}")
+    return int(value)
+
+
+@dataclass(frozen=True)
+class Budget:
+    """Effort of one optimisation (the same fields serve both methods).
+
+    Parameters
+    ----------
+    population : int
+        Individuals per generation per search variable: the DE population
+        (``fast``) or the swarm (``paper``) has ``population * n_vars``
+        members (at least 5).
+    generations : int
+        DE generations or PSO iterations.
+    local_evaluations : int
+        Evaluations allowed to the local stage in all: the SLSQP polish
+        (``fast``), or pattern search and Nelder-Mead, half each (``paper``).
+    local_starts : int
+        Distinct candidates of the global stage that the local stage refines.
+
+    Raises
+    ------
+    ValueError
+        If a field is not a positive integer.
+    """
+
+    population: int = 15
+    generations: int = 150
+    local_evaluations: int = 3000
+    local_starts: int = 2
+
+    def __post_init__(self) -> None:
+        for name in ("population", "generations", "local_evaluations", "local_starts"):
+            object.__setattr__(self, name, _positive_int(name, getattr(self, name)))
+
+    @classmethod
+    def default(cls, method: str) -> "Budget":
+        """The default budget of ``method``."""
+        _check_method(method)
+        return DEFAULT_BUDGETS[method]
+
+    def as_dict(self) -> dict[str, int]:
+        """The fields as a dict."""
+        return asdict(self)
+
+
+#: Default budget of each method.
+DEFAULT_BUDGETS: dict[str, Budget] = {
+    "fast": Budget(population=15, generations=150, local_evaluations=3000, local_starts=2),
+    "paper": Budget(population=15, generations=150, local_evaluations=2000, local_starts=1),
+}
+
+
+def _check_method(method: str) -> None:
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}; use one of: {', '.join(METHODS)}")
+
+
+@dataclass(frozen=True)
+class Problem:
+    """Minimise one index over the absorbers of some locations.
+
+    Parameters
+    ----------
+    objective : {"J1", "J3", "Jm"}
+        Index to minimise.
+    layouts : mapping of str to str
+        Variable locations and their layouts, e.g.
+        ``{"stator_bush": "III-2", "rotor_bush": "I-1"}``; locations are
+        ``"strut"`` (H), ``"stator_bush"`` (G), ``"rotor_bush"`` (Y).
+    relaxation : float or None
+        The Jm limit is the default Jm times (1 + relaxation); None removes
+        the Jm constraint. Only for the J1 and J3 objectives (must be 0 for
+        Jm). J1 and J3 limits are their default values.
+    params : VehicleParameters
+        Vehicle (the reconstructed Table 1 by default).
+    road : Road
+        Speed [m/s] and roughness [m^3/cycle].
+    bounds : Bounds
+        Search bounds of the element values.
+    base : Design
+        Absorbers of the locations not in ``layouts`` (the benchmark
+        dampers by default).
+
+    Raises
+    ------
+    ValueError
+        For an unknown objective, location or layout, a bad relaxation or
+        an empty set of locations.
+    """
+
+    objective: str
+    layouts: Mapping[str, str]
+    relaxation: float | None = 0.0
+    params: VehicleParameters = field(default_factory=VehicleParameters)
+    road: Road = field(default_factory=Road)
+    bounds: Bounds = field(default_factory=Bounds)
+    base: Design = field(default_factory=Design)
+
+    def __post_init__(self) -> None:
+        if self.objective not in OBJECTIVES:
+            raise ValueError(f"unknown objective {self.objective!r}; use one of: {', '.join(OBJECTIVES)}")
+        if not isinstance(self.layouts, Mapping) or not self.layouts:
+            raise ValueError("layouts must be a non-empty mapping of location to layout, e.g. {'strut': 'III-2'}")
+        for slot, name in self.layouts.items():
+            if slot not in SLOTS:
+                raise ValueError(f"unknown absorber location {slot!r}; known: {', '.join(SLOTS)}")
+            if name not in LAYOUTS:
+                raise ValueError(f"unknown layout {name!r} for {slot}; known: {', '.join(LAYOUTS)}")
+        object.__setattr__(self, "layouts", {slot: self.layouts[slot] for slot in SLOTS if slot in self.layouts})
+        relaxation = self.relaxation
+        if relaxation is not None:
+            try:
+                relaxation = float(relaxation)
+            except (TypeError, ValueError):
+                raise ValueError(f"relaxation must be a number >= 0 or None, got {self.relaxation!r}") from None
+            if not math.isfinite(relaxation) or relaxation < 0:
+                raise ValueError(f"relaxation must be a finite number >= 0 or None, got {self.relaxation!r}")
+        if self.objective == "Jm" and relaxation != 0.0:
+            raise ValueError("relaxation raises the Jm limit; it must be 0 when the objective is Jm")
+        object.__setattr__(self, "relaxation", relaxation)
+        for name, cls in (("params", VehicleParameters), ("road", Road), ("bounds", Bounds), ("base", Design)):
+            if not isinstance(getattr(self, name), cls):
+                raise ValueError(f"{name} must be a {cls.__name__}, got {getattr(self, name)!r}")
+        for slot in SLOTS:
+            if self.base[slot].is_batch:
+                raise ValueError(f"base design: {slot} must have scalar element values")
+
+    @property
+    def constraints(self) -> tuple[str, ...]:
+        """Constrained indices (the other two, without Jm if its limit is removed)."""
+        return tuple(i for i in OBJECTIVES if i != self.objective and not (i == "Jm" and self.relaxation is None))
+
+    @property
+    def parameter_names(self) -> tuple[str, ...]:
+        """All element values of the variable locations, ``"slot.symbol"``."""
+        return tuple(f"{slot}.{sym}" for slot, name in self.layouts.items() for sym in symbols(LAYOUTS[name]))
+
+    @property
+    def fixed(self) -> dict[str, float]:
+        """Element values held fixed: the parallel spring of III-1 and III-8 (0)."""
+        return {f"{slot}.k": 0.0 for slot, name in self.layouts.items() if name in PARALLEL_SPRING_LAYOUTS}
+
+    @property
+    def variables(self) -> tuple[str, ...]:
+        """Searched element values, ``"slot.symbol"``."""
+        fixed = self.fixed
+        return tuple(name for name in self.parameter_names if name not in fixed)
+
+    def log_bounds(self) -> np.ndarray:
+        """(n_vars, 2) array of log10 bounds of :attr:`variables`."""
+        return np.array([self.bounds.log10(name.split(".")[1]) for name in self.variables])
+
+    def model(self):
+        """The five-mass IWM model with :attr:`params`."""
+        return iwm_model(self.params)
+
+    def as_dict(self) -> dict:
+        """Every input as JSON-ready data (the basis of cache keys)."""
+        return {
+            "objective": self.objective,
+            "layouts": dict(self.layouts),
+            "relaxation": self.relaxation,
+            "params": self.params.as_dict(),
+            "road": {"speed": self.road.speed, "kappa": self.road.kappa},
+            "bounds": self.bounds.as_dict(),
+            "base": self.base.as_record(),
+        }
+
+
+def default_design_indices(params: VehicleParameters | None = None, road: Road | None = None) -> Indices:
+    """Indices of the benchmark design (Eq. 7) for a vehicle and road, computed."""
+    return evaluate(Design(), iwm_model(params or VehicleParameters()), road or Road())
+
+
+def design_from_record(record: Mapping) -> Design:
+    """The :class:`~iwmlib.Design` of a result record (its three locations)."""
+    absorbers = {}
+    for slot in SLOTS:
+        entry = dict(record[slot])
+        name = entry.pop("layout")
+        absorbers[slot] = absorber(name, **{sym: float(v) for sym, v in entry.items()})
+    return Design(**absorbers)
+
+
+def seed_from_record(record: Mapping, problem: Problem) -> dict[str, float]:
+    """Element values of ``record`` usable as a start point of ``problem``.
+
+    Takes the values of every variable location whose layout in the record
+    is the problem's layout (a partial start point; :func:`optimise` fills
+    in the rest).
+    """
+    seed: dict[str, float] = {}
+    for name in problem.variables:
+        slot, sym = name.split(".")
+        entry = record.get(slot) or {}
+        if entry.get("layout") == problem.layouts[slot] and sym in entry:
+            seed[name] = float(entry[sym])
+    return seed
+
+
+# --------------------------------------------------------------------------
+# the search space and its evaluation
+
+
+class _BudgetExhausted(Exception):
+    pass
+
+
+class _Search:
+    """Evaluation of points of log10 space, constraint scores and the best candidate."""
+
+    def __init__(self, problem: Problem) -> None:
+        self.problem = problem
+        model = problem.model()
+        self.evaluator = BatchEvaluator(model, problem.layouts, problem.road, base=problem.base)
+        self.names = self.evaluator.parameter_names
+        variables = problem.variables
+        self.columns = [variables.index(n) if n in variables else -1 for n in self.names]
+        self.bounds = problem.log_bounds()
+        self.dim = len(variables)
+        default = evaluate(Design(), model, problem.road)
+        self.default = {i: getattr(default, i) for i in INDEX_NAMES}
+        self.limits = {i: self.default[i] for i in problem.constraints}
+        if "Jm" in self.limits:
+            self.limits["Jm"] *= 1.0 + problem.relaxation
+        self.evaluations = 0
+        self.limit_evaluations: int | None = None
+        self.best_x: np.ndarray | None = None
+        self.best_score = math.inf
+
+    # ------------------------------------------------------------------
+    def element_values(self, X: np.ndarray) -> np.ndarray:
+        """(P, len(names)) element values [SI] of log10 points X (P, dim)."""
+        X = np.atleast_2d(X)
+        out = np.zeros((len(X), len(self.names)))
+        for j, col in enumerate(self.columns):
+            if col >= 0:
+                out[:, j] = 10.0 ** X[:, col]
+        return out
+
+    def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Objective log10(J / J_default) and constraint values log10(J_i / limit_i).
+
+        Returns arrays of shape (P,) and (P, n_constraints); non-finite
+        indices become large finite numbers. Updates the best candidate.
+        """
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        if self.limit_evaluations is not None and self.evaluations >= self.limit_evaluations:
+            raise _BudgetExhausted
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            res = self.evaluator(self.element_values(X))
+        self.evaluations += len(X)
+        values = {"J1": res.J1, "J3": res.J3, "Jm": res.Jm}
+        with np.errstate(all="ignore"):
+            obj = np.log10(values[self.problem.objective] / self.default[self.problem.objective])
+            cons = np.column_stack(
+                [np.log10(values[i] / self.limits[i]) for i in self.limits] or [np.zeros((len(X), 0))]
+            )
+        obj = np.where(np.isfinite(obj), obj, _INFEASIBLE)
+        cons = np.where(np.isfinite(cons), cons, _INFEASIBLE)
+        self._update_best(X, obj, cons)
+        return obj, cons
+
+    def _update_best(self, X: np.ndarray, obj: np.ndarray, cons: np.ndarray) -> None:
+        inside = np.all((X >= self.bounds[:, 0]) & (X <= self.bounds[:, 1]), axis=1)
+        ok = inside & np.all(cons <= -FEASIBILITY_MARGIN, axis=1) & (obj < _INFEASIBLE)
+        if ok.any():
+            i = int(np.flatnonzero(ok)[np.argmin(obj[ok])])
+            if obj[i] < self.best_score:
+                self.best_score, self.best_x = float(obj[i]), X[i].copy()
+
+    def score(self, X: np.ndarray) -> np.ndarray:
+        """Feasibility-rule score: objective if feasible, else offset + violation."""
+        obj, cons = self.evaluate(X)
+        violation = np.sum(np.maximum(0.0, cons + FEASIBILITY_MARGIN), axis=1)
+        return np.where(violation > 0.0, _INFEASIBLE + violation, obj)
+
+    def clip(self, X: np.ndarray) -> np.ndarray:
+        """Points clipped into the bounds."""
+        return np.clip(X, self.bounds[:, 0], self.bounds[:, 1])
+
+    def start_points(self, seeds: Sequence[Mapping[str, float]], fill: np.ndarray) -> np.ndarray:
+        """Replace the first rows of ``fill`` by the (partial) seeds, in log10 space."""
+        X = np.array(fill, dtype=float)
+        variables = self.problem.variables
+        for row, seed in zip(range(len(X)), seeds):
+            for name, value in seed.items():
+                X[row, variables.index(name)] = math.log10(value)
+        return self.clip(X)
+
+
+def _check_seeds(problem: Problem, seeds: Iterable[Mapping[str, float]] | None) -> list[dict[str, float]]:
+    checked = []
+    for seed in seeds or ():
+        if not isinstance(seed, Mapping):
+            raise ValueError(f"a start point must be a mapping of 'slot.symbol' to value, got {seed!r}")
+        out = {}
+        for name, value in seed.items():
+            if name not in problem.variables:
+                raise ValueError(f"start point names {name!r}, which is not a variable; variables: {', '.join(problem.variables)}")
+            out[name] = check_positive_finite(name, value)
+        if out:
+            checked.append(out)
+    return checked
+
+
+# --------------------------------------------------------------------------
+# methods
+
+
+def _distinct_best(X: np.ndarray, scores: np.ndarray, count: int, min_distance: float = 0.05) -> list[np.ndarray]:
+    """Up to ``count`` best rows of X, each at least ``min_distance`` (log10) from the others."""
+    chosen: list[np.ndarray] = []
+    for i in np.argsort(scores, kind="stable"):
+        if all(np.max(np.abs(X[i] - x)) >= min_distance for x in chosen):
+            chosen.append(X[i].copy())
+        if len(chosen) == count:
+            break
+    return chosen
+
+
+def _run_local(search: _Search, starts: list[np.ndarray], total: int, local) -> None:
+    """Run ``local(search, x0)`` from each start, sharing ``total`` evaluations."""
+    first = search.evaluations
+    for i, x0 in enumerate(starts):
+        share = (total - (search.evaluations - first)) // (len(starts) - i)
+        if share < 2 * search.dim + 2:
+            continue
+        search.limit_evaluations = search.evaluations + share
+        try:
+            local(search, x0)
+        except _BudgetExhausted:
+            pass
+        finally:
+            search.limit_evaluations = None
+
+
+def _slsqp(search: _Search, x0: np.ndarray) -> None:
+    """SLSQP from x0; gradients by central differences, one batch per gradient.
+
+    Values are evaluated alone (line-search points need no gradient); the
+    2 n_vars perturbed points of a gradient are evaluated as one batch when
+    SLSQP asks for it.
+    """
+    dim, h = search.dim, _FD_STEP
+    values: dict[bytes, tuple] = {}
+    gradients: dict[bytes, tuple] = {}
+
+    def value(x):
+        key = np.asarray(x, dtype=float).tobytes()
+        if key not in values:
+            obj, cons = search.evaluate(x[None, :])
+            values.clear()
+            values[key] = (obj[0], cons[0])
+        return values[key]
+
+    def gradient(x):
+        key = np.asarray(x, dtype=float).tobytes()
+        if key not in gradients:
+            obj, cons = search.evaluate(np.vstack([x + h * np.eye(dim), x - h * np.eye(dim)]))
+            gradients.clear()
+            gradients[key] = ((obj[:dim] - obj[dim:]) / (2 * h), (cons[:dim] - cons[dim:]).T / (2 * h))
+        return gradients[key]
+
+    constraints = []
+    if search.limits:
+        constraints.append(
+            {
+                "type": "ineq",
+                "fun": lambda x: -(value(x)[1] + _SEARCH_MARGIN),
+                "jac": lambda x: -gradient(x)[1],
+            }
+        )
+    scipy.optimize.minimize(
+        lambda x: value(x)[0],
+        x0,
+        jac=lambda x: gradient(x)[0],
+        method="SLSQP",
+        bounds=search.bounds,
+        constraints=constraints,
+        options={"maxiter": 1000, "ftol": 1e-12},
+    )
+
+
+#: Settings of scipy's differential evolution in the ``fast`` method.
+_DE_OPTIONS = {"strategy": "randtobest1bin", "mutation": (0.5, 1.0), "recombination": 0.7, "tol": 0.0, "atol": 1e-10}
+
+
+def _fast(search: _Search, budget: Budget, seed: int, seeds: list[dict[str, float]]) -> dict:
+    """Differential evolution, then SLSQP from the best distinct members."""
+    rng = np.random.default_rng(seed)
+    size = max(5, budget.population * search.dim)
+    unit = qmc.LatinHypercube(d=search.dim, rng=rng).random(size)
+    lhs = search.bounds[:, 0] + unit * (search.bounds[:, 1] - search.bounds[:, 0])
+    init = search.start_points(seeds, lhs)
+    result = scipy.optimize.differential_evolution(
+        lambda xt: search.score(xt.T),
+        search.bounds,
+        maxiter=budget.generations,
+        init=init,
+        rng=rng,
+        polish=False,
+        vectorized=True,
+        updating="deferred",
+        **_DE_OPTIONS,
+    )
+    global_evaluations = search.evaluations
+    starts = _distinct_best(result.population, result.population_energies, budget.local_starts)
+    _run_local(search, starts, budget.local_evaluations, _slsqp)
+    return {"global_evaluations": global_evaluations, "generations": int(result.nit)}
+
+
+def _log_spaced_particles(search: _Search, size: int, rng: np.random.Generator) -> np.ndarray:
+    """Particles on ``size`` log-spaced levels per variable, levels shuffled per variable."""
+    levels = (np.arange(size) + 0.5) / size
+    unit = np.column_stack([rng.permutation(levels) for _ in range(search.dim)])
+    return search.bounds[:, 0] + unit * (search.bounds[:, 1] - search.bounds[:, 0])
+
+
+def _pymoo_problem(search: _Search):
+    from pymoo.core.problem import Problem as PymooProblem
+
+    class _Scored(PymooProblem):
+        def __init__(self):
+            super().__init__(n_var=search.dim, n_obj=1, xl=search.bounds[:, 0], xu=search.bounds[:, 1])
+
+        def _evaluate(self, X, out, *args, **kwargs):
+            out["F"] = search.score(X)[:, None]
+
+    return _Scored()
+
+
+def _seeded_pattern_search(**kwargs):
+    """pymoo's Hooke-Jeeves pattern search with its exploration order seeded.
+
+    pymoo 0.6.2 draws the order of the exploration moves from an unseeded
+    generator; this subclass passes the algorithm's own (seeded) one.
+    """
+    from pymoo.algorithms.soo.nonconvex import pattern
+    from pymoo.core.population import Population
+    from pymoo.core.replacement import is_better
+
+    class SeededPatternSearch(pattern.PatternSearch):
+        def _next(self):
+            if not is_better(self._explr, self._center):
+                self.n_not_improved += 1
+                self._rho = self.init_rho**self.n_not_improved
+                self._explr = yield from pattern.exploration_move(
+                    self.problem, self._center, self._sign, self._delta, self._rho, random_state=self.random_state
+                )
+            else:
+                self._direction = self._explr.X - self._center.X
+                self._center = self._explr
+                self._trial = yield pattern.pattern_move(self.problem, self._center, self._direction, self.step_size)
+                self._sign = pattern.calc_sign(self._direction)
+                self._explr = yield from pattern.exploration_move(
+                    self.problem, self._trial, self._sign, self._delta, self._rho, random_state=self.random_state
+                )
+            self.pop = Population.create(self._center, self._explr)
+
+    return SeededPatternSearch(**kwargs)
+
+
+def _paper(search: _Search, budget: Budget, seed: int, seeds: list[dict[str, float]]) -> dict:
+    """Particle swarm, then pattern search, then Nelder-Mead (the paper's cascade)."""
+    from pymoo.algorithms.soo.nonconvex.pso import PSO
+    from pymoo.optimize import minimize as pymoo_minimize
+
+    rng = np.random.default_rng(seed)
+    size = max(5, budget.population * search.dim)
+    init = search.start_points(seeds, _log_spaced_particles(search, size, rng))
+    problem = _pymoo_problem(search)
+    swarm = pymoo_minimize(
+        problem, PSO(pop_size=size, sampling=init), ("n_gen", budget.generations), seed=seed, verbose=False
+    )
+    global_evaluations = search.evaluations
+    bests = swarm.algorithm.pop  # personal bests
+    starts = _distinct_best(bests.get("X"), bests.get("F")[:, 0], budget.local_starts)
+    local_seed = int(rng.integers(2**31))
+
+    def cascade(search: _Search, x0: np.ndarray) -> None:
+        remaining = search.limit_evaluations - search.evaluations
+        search.limit_evaluations = search.evaluations + remaining // 2
+        try:
+            found = pymoo_minimize(
+                problem,
+                _seeded_pattern_search(x0=x0[None, :], init_delta=_PS_INIT_DELTA),
+                ("n_evals", max(1, remaining // 2 - 1)),
+                seed=local_seed,
+                verbose=False,
+            )
+            if found.X is not None:
+                x0 = np.asarray(found.X, dtype=float)
+        except _BudgetExhausted:
+            pass
+        search.limit_evaluations = search.evaluations + (remaining - remaining // 2)
+        simplex = _initial_simplex(search, x0, _SIMPLEX_STEP)
+        scipy.optimize.minimize(
+            lambda x: float(search.score(x[None, :])[0]),
+            x0,
+            method="Nelder-Mead",
+            bounds=search.bounds,
+            options={
+                "maxfev": max(1, search.limit_evaluations - search.evaluations - 1),
+                "xatol": 1e-9,
+                "fatol": 1e-13,
+                "initial_simplex": simplex,
+                "adaptive": search.dim > 3,
+            },
+        )
+
+    _run_local(search, starts, budget.local_evaluations, cascade)
+    return {"global_evaluations": global_evaluations, "generations": budget.generations}
+
+
+def _initial_simplex(search: _Search, x0: np.ndarray, step: float) -> np.ndarray:
+    """x0 and one vertex per variable, ``step`` (log10) towards the interior."""
+    simplex = np.tile(x0, (search.dim + 1, 1))
+    middle = search.bounds.mean(axis=1)
+    for i in range(search.dim):
+        simplex[i + 1, i] += step if x0[i] <= middle[i] else -step
+    return search.clip(simplex)
+
+
+_METHODS = {"fast": _fast, "paper": _paper}
+
+
+def algorithm_settings() -> dict:
+    """Fixed settings of the methods (part of every cache key, with :data:`SCHEMA_VERSION`)."""
+    return {
+        "schema": SCHEMA_VERSION,
+        "differential_evolution": {k: list(v) if isinstance(v, tuple) else v for k, v in _DE_OPTIONS.items()},
+        "feasibility_margin": FEASIBILITY_MARGIN,
+        "search_margin": _SEARCH_MARGIN,
+        "fd_step": _FD_STEP,
+        "pattern_search_init_delta": _PS_INIT_DELTA,
+        "simplex_step": _SIMPLEX_STEP,
+    }
+
+
+# --------------------------------------------------------------------------
+# the result
+
+
+@dataclass(frozen=True)
+class OptimisationResult:
+    """Outcome of :func:`optimise`.
+
+    Attributes
+    ----------
+    record : dict
+        JSON-ready summary: the problem (objective, relaxation, one entry
+        per location ``{"layout": ..., symbol: value}``), the indices
+        ``J1`` [m/s^2], ``J3`` [N], ``Jm`` and ``Jm_H2`` [m] of the
+        independently re-evaluated design, ``default``, ``limits``,
+        ``slacks`` (limit - value), ``active_constraints``, ``feasible``,
+        ``improvement`` (% change from the default per index), ``method``,
+        ``budget``, ``seed``, ``evaluations``, ``wall_time_s``,
+        ``fallback`` (None, or ``"default"`` when the default design is
+        reported because the search found no verified candidate better
+        than it), ``search_best`` (objective value of the best verified
+        candidate of the search, None if none) and ``crosscheck_rel_diff``.
+    design : Design
+        The reported design.
+    """
+
+    record: dict
+    design: Design
+
+
+def _design_of(search: _Search, x: np.ndarray) -> Design:
+    values = search.element_values(x[None, :])[0]
+    by_slot: dict[str, dict[str, float]] = {}
+    for name, value in zip(search.names, values):
+        slot, sym = name.split(".")
+        by_slot.setdefault(slot, {})[sym] = float(value)
+    absorbers = {slot: absorber(search.problem.layouts[slot], **vals) for slot, vals in by_slot.items()}
+    return search.problem.base.replace(**absorbers)
+
+
+def _verify(problem: Problem, design: Design, limits: Mapping[str, float]) -> tuple[Indices, float, bool]:
+    """Independent re-evaluation: (indices, state-space disagreement, meets every limit)."""
+    model = problem.model()
+    exact = evaluate(design, model, problem.road, method="polynomial")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        other = evaluate(design, model, problem.road, method="state-space")
+    diffs = [abs(getattr(other, i) - getattr(exact, i)) / abs(getattr(exact, i)) for i in ("J1", "J3", "Jm")]
+    disagreement = max(diffs) if all(math.isfinite(d) for d in diffs) else math.inf
+    ok = all(math.isfinite(getattr(exact, i)) for i in ("J1", "J3", "Jm"))
+    ok = ok and all(getattr(exact, i) <= limit for i, limit in limits.items())
+    return exact, disagreement, ok
+
+
+def _choose(problem: Problem, search: _Search):
+    """The reported design: the best verified candidate, or the default design.
+
+    The default design (always feasible: the limits are its own indices, or
+    above) is reported when the search found no candidate that passes the
+    independent check, or only candidates worse than the default.
+
+    Returns (design, indices, disagreement, fallback, found) with ``found``
+    the objective value of the best verified candidate (None if none).
+    """
+    found = None
+    if search.best_x is not None:
+        design = _design_of(search, search.best_x)
+        indices, disagreement, ok = _verify(problem, design, search.limits)
+        if ok:
+            found = getattr(indices, problem.objective)
+            if found <= search.default[problem.objective]:
+                return design, indices, disagreement, None, found
+    design = Design()
+    indices, disagreement, _ = _verify(problem, design, search.limits)
+    return design, indices, disagreement, "default", found
+
+
+def _record(problem: Problem, design: Design, indices: Indices, search: _Search) -> dict:
+    values = indices.as_dict()
+    limits = {i: search.limits.get(i) for i in ("J1", "J3", "Jm")}
+    slacks = {i: limit - values[i] for i, limit in search.limits.items()}
+    return {
+        "objective": problem.objective,
+        "relaxation": problem.relaxation,
+        **design.as_record(),
+        **{i: values[i] for i in INDEX_NAMES},
+        "default": dict(search.default),
+        "limits": limits,
+        "slacks": slacks,
+        "active_constraints": [i for i, s in slacks.items() if s <= ACTIVE_RTOL * search.limits[i]],
+        "feasible": all(s >= 0.0 for s in slacks.values()),
+        "improvement": {i: 100.0 * (values[i] / search.default[i] - 1.0) for i in INDEX_NAMES},
+        "variables": list(problem.variables),
+    }
+
+
+def optimise(
+    problem: Problem,
+    method: str = "fast",
+    budget: Budget | None = None,
+    seed: int = 0,
+    *,
+    seeds: Iterable[Mapping[str, float]] | None = None,
+) -> OptimisationResult:
+    """Minimise ``problem.objective`` subject to its constraints.
+
+    Parameters
+    ----------
+    problem : Problem
+        What to optimise.
+    method : {"fast", "paper"}
+        ``"fast"``: differential evolution + SLSQP; ``"paper"``: particle
+        swarm + pattern search + Nelder-Mead (see the module docstring).
+    budget : Budget, optional
+        Effort; :data:`DEFAULT_BUDGETS` of the method by default.
+    seed : int
+        Seed of every random choice; equal inputs give equal results.
+    seeds : iterable of mapping, optional
+        Start points placed in the initial population: ``{"slot.symbol":
+        value}`` in SI units, possibly partial (missing values are taken
+        from the regular initial sample), clipped into the bounds.
+
+    Returns
+    -------
+    OptimisationResult
+        The best design found that meets every constraint in an
+        independent re-evaluation, or the default design if none did.
+
+    Raises
+    ------
+    ValueError
+        For an unknown method, a bad budget or seed, or a bad start point.
+    """
+    if not isinstance(problem, Problem):
+        raise ValueError(f"problem must be an iwmlib.optimise.Problem, got {problem!r}")
+    _check_method(method)
+    budget = DEFAULT_BUDGETS[method] if budget is None else budget
+    if not isinstance(budget, Budget):
+        raise ValueError(f"budget must be an iwmlib.optimise.Budget, got {budget!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    start_points = _check_seeds(problem, seeds)
+    started = time.perf_counter()
+    with threadpool_limits(1):
+        search = _Search(problem)
+        info = _METHODS[method](search, budget, int(seed), start_points)
+        design, indices, disagreement, fallback, found = _choose(problem, search)
+    record = _record(problem, design, indices, search)
+    record.update(
+        fallback=fallback,
+        search_best=found,
+        crosscheck_rel_diff=disagreement,
+        crosscheck_ok=bool(disagreement <= CROSSCHECK_RTOL),
+        method=method,
+        budget=budget.as_dict(),
+        seed=int(seed),
+        start_points=len(start_points),
+        evaluations=search.evaluations,
+        global_evaluations=info["global_evaluations"],
+        wall_time_s=time.perf_counter() - started,
+        params=problem.params.as_dict(),
+        road={"speed": problem.road.speed, "kappa": problem.road.kappa},
+        bounds=problem.bounds.as_dict(),
+        schema=SCHEMA_VERSION,
+    )
+    if not record["crosscheck_ok"]:
+        warnings.warn(
+            f"polynomial and state-space evaluations of the optimum disagree by {disagreement:.2g} (relative)",
+            RuntimeWarning,
+            stacklevel=2,
+        )
+    return OptimisationResult(record=record, design=design)

@@ -1,0 +1,246 @@
+"""The studies: records, caching, resuming, parallel runs, errors and the CLI."""
+
+import json
+
+import numpy as np
+import pytest
+
+import iwmlib.studies as studies
+from iwmlib.cli import main
+from iwmlib.optimise import design_from_record
+from iwmlib.studies import PROFILE_SETTINGS, PROFILES, STUDIES, best, load_study, run_study, summarise
+
+LAYOUTS = ("I-1", "III-3")  # a small subset keeps the quick studies fast
+QUICK = PROFILE_SETTINGS["quick"]
+
+
+def _run(name, results_dir, **kwargs):
+    kwargs.setdefault("layouts", LAYOUTS)
+    kwargs.setdefault("n_jobs", 1)
+    return run_study(name, "quick", results_dir=results_dir, progress=False, **kwargs)
+
+
+def _strip(records):
+    """Records without the wall times (which differ between runs)."""
+    return [{k: v for k, v in rec.items() if k != "wall_time_s"} for rec in records]
+
+
+@pytest.fixture(scope="module")
+def quick(tmp_path_factory):
+    """Every study, quick profile, run once into a temporary results directory."""
+    results = tmp_path_factory.mktemp("results")
+    return results, {name: _run(name, results) for name in STUDIES}
+
+
+def test_every_study_writes_its_records(quick):
+    results, records = quick
+    assert STUDIES == ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity") and PROFILES == ("quick", "full")
+    for name in STUDIES:
+        text = (results / f"{name}.json").read_text()
+        loaded = json.loads(text, parse_constant=lambda c: pytest.fail(f"{name}.json has {c}"))
+        assert loaded == load_study(name, results) == records[name]
+        assert all(rec["study"] == name and rec["profile"] == "quick" for rec in loaded)
+    assert (results / "cache").is_dir()
+
+
+def test_optimisation_records_are_feasible_and_complete(quick):
+    _, records = quick
+    for name in ("bushes", "jm_all", "strut", "relaxation", "all"):
+        for rec in records[name]:
+            assert rec["feasible"] and all(s >= 0 for s in rec["slacks"].values()), rec["case"]
+            for slot in ("strut", "stator_bush", "rotor_bush"):
+                assert set(rec[slot]) - {"layout"} <= {"k", "c", "b"}
+            assert {"case", "group", "stage", "key", "J1", "J3", "Jm", "Jm_H2", "relaxation"} <= set(rec)
+
+
+def test_bushes_study(quick):
+    _, records = quick
+    recs = records["bushes"]
+    both = best(recs, objective="Jm", where={"case": "G=I-1, Y=I-1"})
+    assert round(both["improvement"]["Jm"], 1) == -82.5 and both["active_constraints"] == ["J1"]
+    one = best(recs, objective="Jm", where={"case": "G=I-1"})
+    assert one["improvement"]["Jm"] == pytest.approx(0.0, abs=1e-6)
+    pairs = [r for r in recs if r["group"] == "pair"]
+    screened = {r["case"] for r in pairs if r["stage"] == "screen"}
+    assert len(screened) == len(LAYOUTS) ** 2 - 1  # every pair but the damper pair, screened
+    assert sum(r["stage"] == "refine" for r in pairs) == QUICK.pair_stages[-1].keep
+    assert best(recs, objective="Jm")["Jm"] < both["Jm"]
+
+
+def test_later_studies_start_from_earlier_optima(quick):
+    _, records = quick
+    pair = min((r for r in records["bushes"] if r["group"] == "pair"), key=lambda r: r["Jm"])
+    assert best(records["jm_all"], objective="Jm")["Jm"] <= pair["Jm"]
+    for objective in ("J1", "J3"):
+        strut = best(records["strut"], objective=objective)
+        relaxed = [r for r in records["relaxation"] if r["objective"] == objective]
+        assert [r["relaxation"] for r in relaxed] == list(QUICK.relaxations)
+        assert all(r[objective] <= strut[objective] for r in relaxed)
+        assert {r["strut"]["layout"] for r in relaxed} == {strut["strut"]["layout"]}
+
+
+def test_all_study_screens_every_combination(quick):
+    _, records = quick
+    recs = records["all"]
+    for objective in ("J1", "J3"):
+        screen = [r for r in recs if r["objective"] == objective and r["stage"] == "screen"]
+        refine = [r for r in recs if r["objective"] == objective and r["stage"] == "refine"]
+        assert len({r["case"] for r in screen}) == len(screen) == len(LAYOUTS) ** 3
+        assert len(refine) == QUICK.all_stages[-1].keep
+        top = min(screen, key=lambda r: r[objective])
+        assert refine[0]["case"] == top["case"] and refine[0][objective] <= top[objective]
+
+
+def test_stage_selection():
+    from iwmlib.studies import Stage, _selected
+
+    recs = [{"objective": "J3", "J3": v} for v in (10.0, 9.0, 9.02, 9.5, 9.04, 12.0)]
+    budget = QUICK.budget
+    assert _selected(recs, Stage("refine", budget, keep=2)) == [1, 2]
+    assert _selected(recs, Stage("shortlist", budget, keep=1, tolerance=0.005)) == [1, 2, 4]
+    assert _selected(recs, Stage("shortlist", budget, keep=1, tolerance=0.005, cap=2)) == [1, 2]
+    assert _selected(recs, Stage("shortlist", budget, keep=4, tolerance=0.005)) == [1, 2, 4, 3]
+    assert _selected([], Stage("refine", budget, keep=3)) == []
+    for bad in ({"keep": 0}, {"cap": 2.5}, {"tolerance": -1.0}, {"budget": 3}):
+        with pytest.raises(ValueError, match="stage 'x'"):
+            Stage("x", **{"budget": budget, **bad})
+
+
+def test_sensitivity_grids(quick):
+    _, records = quick
+    recs = records["sensitivity"]
+    assert [r["case"] for r in recs] == ["strut-J1", "strut-J3", "G-Jm", "Y-Jm"]
+    for rec in recs:
+        n_c, n_b = len(rec["damping_factors"]), len(rec["inertance_factors"])
+        assert np.shape(rec["grid"]) == (n_c, n_b) and rec["factors"] == pytest.approx(np.linspace(0.8, 1.2, QUICK.grid))
+        grid = np.array(rec["grid"])
+        centre = grid[rec["damping_factors"].index(1.0), rec["inertance_factors"].index(1.0) if n_b > 1 else 0]
+        assert centre == pytest.approx(rec["optimum"], rel=1e-9)
+        assert rec["worst"] == grid.max() >= rec["optimum"]
+        assert rec["worst_change_percent"] == pytest.approx(100 * (rec["worst"] / rec["optimum"] - 1))
+        assert rec["improvement_vs_default_percent"] == pytest.approx(100 * (rec["worst"] / rec["default"] - 1))
+    source = best(records["all"], objective="J1")
+    assert recs[0]["strut"] == source["strut"] and recs[0]["optimum"] == source["J1"]
+
+
+def test_cached_study_is_not_recomputed(quick, monkeypatch):
+    results, records = quick
+
+    def fail(*args, **kwargs):
+        raise AssertionError("a cached optimisation was recomputed")
+
+    monkeypatch.setattr(studies, "optimise", fail)
+    assert _run("all", results) == records["all"]  # also re-reads bushes and strut
+
+
+def test_interrupted_study_resumes(quick, tmp_path, monkeypatch):
+    _, records = quick
+    real = studies.optimise
+    calls = []
+
+    def interrupted(*args, **kwargs):
+        if len(calls) == 3:
+            raise KeyboardInterrupt
+        calls.append(1)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(studies, "optimise", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        _run("strut", tmp_path)
+    assert len(list((tmp_path / "cache").glob("*.json"))) == 3
+    assert not (tmp_path / "strut.json").exists()
+
+    def counted(*args, **kwargs):
+        calls.append(1)
+        return real(*args, **kwargs)
+
+    calls.clear()
+    monkeypatch.setattr(studies, "optimise", counted)
+    resumed = _run("strut", tmp_path)
+    assert len(calls) == len(resumed) - 3
+    assert _strip(resumed) == _strip(records["strut"])
+
+
+def test_parallel_run_matches_serial(quick, tmp_path):
+    _, records = quick
+    assert _strip(_run("strut", tmp_path, n_jobs=2)) == _strip(records["strut"])
+
+
+def test_other_inputs_are_other_cache_entries(quick, tmp_path):
+    from iwmlib import VehicleParameters
+
+    recs = _run("strut", tmp_path, layouts=("I-1",), params=VehicleParameters(m2=400.0), seed=1)
+    assert all(rec["params"]["m2"] == 400.0 and rec["seed"] == 1 for rec in recs)
+    assert {rec["key"] for rec in recs}.isdisjoint({rec["key"] for rec in quick[1]["strut"]})
+
+
+@pytest.mark.parametrize(
+    "name, kwargs, message",
+    [
+        ("bush", {}, "unknown study 'bush'; known: bushes, jm_all"),
+        ("strut", {"profile": "medium"}, "unknown profile 'medium'"),
+        ("strut", {"method": "slow"}, "unknown method 'slow'"),
+        ("strut", {"layouts": ("III-9",)}, "unknown layout 'III-9'"),
+        ("strut", {"layouts": ()}, "at least one layout"),
+        ("strut", {"layouts": "III-2"}, "sequence of layout names"),
+        ("strut", {"n_jobs": 0}, "n_jobs must be a positive integer"),
+        ("strut", {"seed": -2}, "seed must be a non-negative integer"),
+    ],
+)
+def test_bad_study_inputs(tmp_path, name, kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        run_study(name, results_dir=tmp_path, progress=False, **kwargs)
+    assert not any(tmp_path.iterdir())
+
+
+def test_load_study_errors(tmp_path):
+    with pytest.raises(ValueError, match="unknown study"):
+        load_study("everything", tmp_path)
+    with pytest.raises(FileNotFoundError, match="no results for study 'strut'"):
+        load_study("strut", tmp_path)
+
+
+def test_best(quick):
+    _, records = quick
+    strut = records["strut"]
+    with pytest.raises(ValueError, match="pass objective="):
+        best(strut)
+    with pytest.raises(ValueError, match="no feasible record"):
+        best(strut, objective="Jm")
+    j1 = best(strut, objective="J1")
+    assert j1["J1"] == min(r["J1"] for r in strut if r["objective"] == "J1")
+    damper = best(strut, objective="J1", where={"case": "H=I-1"})
+    assert damper == best(strut, objective="J1", where=lambda r: r["case"] == "H=I-1")
+    assert damper["improvement"]["J1"] == pytest.approx(0.0, abs=1e-6)
+    assert design_from_record(j1).strut.name == j1["strut"]["layout"]
+
+
+def test_summaries(quick):
+    _, records = quick
+    for name in STUDIES:
+        rows = summarise(name, records[name])
+        assert rows and all({"label", "index", "value", "default", "change_percent", "paper_percent"} <= set(r) for r in rows)
+    assert any(r["paper_percent"] == -82.5 for r in summarise("bushes", records["bushes"]))
+
+
+def test_cli_optimise(tmp_path, capsys):
+    code = main(["optimise", "strut", "--results-dir", str(tmp_path), "--no-progress", "--jobs", "1"])
+    out, err = capsys.readouterr()
+    assert code == 0, err
+    assert "best strut, J1" in out and "damper strut, J3" in out and (tmp_path / "strut.json").exists()
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["optimise", "everything"], "unknown study 'everything'"),
+        (["optimise", "strut", "--param", "m9=3"], "unknown vehicle parameter 'm9'"),
+        (["optimise", "strut", "--kappa", "-1"], "kappa must be positive"),
+        (["optimise", "strut", "--jobs", "0"], "n_jobs must be a positive integer"),
+    ],
+)
+def test_cli_bad_input(tmp_path, capsys, argv, message):
+    code = main([*argv, "--results-dir", str(tmp_path), "--no-progress"])
+    out, err = capsys.readouterr()
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert err.startswith("iwm: error:") and message in err
