@@ -8,7 +8,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
 PYTEST_ARGS ?=
-BOOK_CMD    ?= $(BIN)/jupyter-book build -W -n --keep-going .
+BOOK_CMD    ?= $(BIN)/iwm reproduce --profile full
 
 .PHONY: all venv test book bench clean
 

@@ -24,9 +24,15 @@ exclude_patterns:
   - "README.md"
   - "build"
   - "*.egg-info"
+  - "notebooks"
+  - "book/chapters/*.papermill.ipynb"
 
 execute:
   execute_notebooks: "off"
+
+# References: sphinxcontrib-bibtex (pinned with jupyter-book 1).
+bibtex_bibfiles:
+  - book/references.bib
 
 parse:
   myst_enable_extensions:
@@ -57,3 +63,7 @@ repository:
 sphinx:
   config:
     suppress_warnings: []
+    bibtex_reference_style: author_year
+    # figure captions name the paper's figure; iwm.css hides Sphinx's running number
+    html_static_path: ["book/_static"]
+    html_css_files: ["iwm.css"]

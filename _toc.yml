@@ -1,3 +1,21 @@
-# Table of contents (Jupyter Book 1). Chapters are added below `root` as they are written.
+# Table of contents (Jupyter Book 1). The chapters are the executed notebooks
+# that `iwm reproduce` writes to book/chapters/ (generated, not committed).
 format: jb-book
 root: book/intro
+parts:
+  - caption: Chapters
+    numbered: false
+    chapters:
+      - file: book/chapters/01_model_and_benchmark
+      - file: book/chapters/02_bush_optimisation
+      - file: book/chapters/03_all_parameters_jm
+      - file: book/chapters/04_strut_optimisation
+      - file: book/chapters/05_jm_relaxation
+      - file: book/chapters/06_all_parameters_j1_j3
+      - file: book/chapters/07_sensitivity
+      - file: book/chapters/08_road_simulation
+      - file: book/chapters/09_explorer
+  - caption: About the results
+    chapters:
+      - file: book/reproducibility
+      - file: book/references
