@@ -55,8 +55,10 @@ def parse_assignments(items: Sequence[str], what: str = "parameter") -> dict[str
     return out
 
 
-def _add_vehicle_options(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--model", choices=sorted(MODELS), default="iwm", help="vehicle model (default: iwm)")
+def _add_vehicle_options(parser: argparse.ArgumentParser, with_model: bool = True) -> None:
+    """Add --model (optional), --param, --speed-kmh and --kappa to ``parser``."""
+    if with_model:
+        parser.add_argument("--model", choices=sorted(MODELS), default="iwm", help="vehicle model (default: iwm)")
     parser.add_argument(
         "--param",
         action="append",
@@ -153,4 +155,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    # run the imported module, where the other modules register their sub-commands
+    from iwmlib.cli import main as _main
+
+    sys.exit(_main())

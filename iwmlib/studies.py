@@ -879,15 +879,9 @@ def _setup_optimise(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--jobs", type=int, default=None, help="parallel workers (default: all CPUs)")
     p.add_argument("--results-dir", default="results", help="where results and the cache go (default results)")
-    p.add_argument(
-        "--param",
-        action="append",
-        default=[],
-        metavar="NAME=VALUE",
-        help="override a vehicle parameter (m1, m2, m31, m32, m33 [kg]; k1, k2, k31, k32, k41, k42 [N/m]); repeatable",
-    )
-    p.add_argument("--speed-kmh", type=float, default=60.0, help="vehicle speed [km/h] (default 60)")
-    p.add_argument("--kappa", type=float, default=5e-7, help="road roughness [m^3/cycle] (default 5e-7)")
+    from .cli import _add_vehicle_options
+
+    _add_vehicle_options(p, with_model=False)
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.set_defaults(func=_cmd_optimise)
 

@@ -26,15 +26,9 @@ from iwmlib.road import RoadProfile, random_road
 from iwmlib.simulate import Response, expected_rms, rms, simulate, zoh_discretise
 from iwmlib.spectra import rms_relative_standard_error
 
-FS = 2000.0
+from simulation_cases import DESIGNS, FS, INDEX_OF
+
 DURATION = 1200.0
-DESIGNS = {
-    "default": Design(),
-    "inerter": Design(
-        strut=absorber("III-4", b=200.0, k=3e4, c=4e3), stator_bush=absorber("III-2", k=1e5, c=800.0, b=30.0)
-    ),
-}
-INDEX_OF = {"acceleration": "J1", "tyre_force": "J3", "gap": "Jm_H2"}
 
 
 @pytest.fixture(scope="module")

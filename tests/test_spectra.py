@@ -26,15 +26,9 @@ from iwmlib.spectra import (
     welch_psd,
 )
 
+from simulation_cases import DESIGNS, FS, INDEX_OF
+
 trapezoid = getattr(np, "trapezoid", None) or np.trapz  # numpy < 2
-FS = 2000.0
-DESIGNS = {
-    "default": Design(),
-    "inerter": Design(
-        strut=absorber("III-4", b=200.0, k=3e4, c=4e3), stator_bush=absorber("III-2", k=1e5, c=800.0, b=30.0)
-    ),
-}
-INDEX_OF = {"acceleration": "J1", "tyre_force": "J3", "gap": "Jm_H2"}
 
 
 @pytest.fixture(scope="module")
