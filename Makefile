@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 PYTEST_ARGS ?=
 BOOK_CMD    ?= $(BIN)/iwm reproduce --profile full
 
-.PHONY: all venv test book bench clean
+.PHONY: all venv test book bench bench-studies clean
 
 all: test book
 
@@ -33,6 +33,9 @@ book: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_indices.py
+
+bench-studies: $(STAMP)
+	$(BIN)/python benchmarks/bench_studies.py
 
 clean:
 	rm -rf _build

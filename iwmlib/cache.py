@@ -68,6 +68,7 @@ def atomic_write_json(path: str | os.PathLike, data: Any) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
+        os.fchmod(fd, 0o644)  # mkstemp makes the file private; results are for sharing
         with os.fdopen(fd, "w", encoding="utf-8") as handle:
             handle.write(_dumps(data) + "\n")
             handle.flush()

@@ -550,8 +550,8 @@ def _slsqp(search: _Search, x0: np.ndarray) -> None:
 _DE_OPTIONS = {"strategy": "randtobest1bin", "mutation": (0.5, 1.0), "recombination": 0.7, "tol": 0.0, "atol": 1e-10}
 
 
-def _fast(search: _Search, budget: Budget, seed: int, seeds: list[dict[str, float]]) -> dict:
-    """Differential evolution, then SLSQP from the best distinct members."""
+def _fast(search: _Search, budget: Budget, seed: int, seeds: list[dict[str, float]]) -> int:
+    """Differential evolution, then SLSQP from the best distinct members; returns the global stage's evaluations."""
     rng = np.random.default_rng(seed)
     size = max(5, budget.population * search.dim)
     unit = qmc.LatinHypercube(d=search.dim, rng=rng).random(size)
@@ -571,7 +571,7 @@ def _fast(search: _Search, budget: Budget, seed: int, seeds: list[dict[str, floa
     global_evaluations = search.evaluations
     starts = _distinct_best(result.population, result.population_energies, budget.local_starts)
     _run_local(search, starts, budget.local_evaluations, _slsqp)
-    return {"global_evaluations": global_evaluations, "generations": int(result.nit)}
+    return global_evaluations
 
 
 def _log_spaced_particles(search: _Search, size: int, rng: np.random.Generator) -> np.ndarray:
@@ -625,8 +625,8 @@ def _seeded_pattern_search(**kwargs):
     return SeededPatternSearch(**kwargs)
 
 
-def _paper(search: _Search, budget: Budget, seed: int, seeds: list[dict[str, float]]) -> dict:
-    """Particle swarm, then pattern search, then Nelder-Mead (the paper's cascade)."""
+def _paper(search: _Search, budget: Budget, seed: int, seeds: list[dict[str, float]]) -> int:
+    """Particle swarm, then pattern search, then Nelder-Mead (the paper's cascade); returns the swarm's evaluations."""
     from pymoo.algorithms.soo.nonconvex.pso import PSO
     from pymoo.optimize import minimize as pymoo_minimize
 
@@ -674,7 +674,7 @@ def _paper(search: _Search, budget: Budget, seed: int, seeds: list[dict[str, flo
         )
 
     _run_local(search, starts, budget.local_evaluations, cascade)
-    return {"global_evaluations": global_evaluations, "generations": budget.generations}
+    return global_evaluations
 
 
 def _initial_simplex(search: _Search, x0: np.ndarray, step: float) -> np.ndarray:
@@ -847,7 +847,7 @@ def optimise(
     started = time.perf_counter()
     with threadpool_limits(1):
         search = _Search(problem)
-        info = _METHODS[method](search, budget, int(seed), start_points)
+        global_evaluations = _METHODS[method](search, budget, int(seed), start_points)
         design, indices, disagreement, fallback, found = _choose(problem, search)
     record = _record(problem, design, indices, search)
     record.update(
@@ -860,7 +860,7 @@ def optimise(
         seed=int(seed),
         start_points=len(start_points),
         evaluations=search.evaluations,
-        global_evaluations=info["global_evaluations"],
+        global_evaluations=global_evaluations,
         wall_time_s=time.perf_counter() - started,
         params=problem.params.as_dict(),
         road={"speed": problem.road.speed, "kappa": problem.road.kappa},

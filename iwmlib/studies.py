@@ -225,12 +225,12 @@ class _Task:
         )
 
 
-def _solve(task: _Task, key: str, cache_dir: str) -> dict:
-    """Optimise one task and cache its record (runs in a worker)."""
+def _solve(i: int, task: _Task, key: str, cache_dir: str) -> tuple[int, dict]:
+    """Optimise task number ``i`` and cache its record (runs in a worker); returns (i, record)."""
     record = optimise(task.problem, task.method, task.budget, task.seed, seeds=task.start_points).record
     record["key"] = key
     JsonCache(cache_dir).put(key, record)
-    return record
+    return i, record
 
 
 @dataclass
@@ -248,8 +248,6 @@ class _Context:
     progress: bool
     layouts: tuple[str, ...]
     profile: Profile = field(init=False)
-    computed: int = 0
-    cached: int = 0
 
     def __post_init__(self) -> None:
         self.profile = PROFILE_SETTINGS[self.profile_name]
@@ -288,26 +286,20 @@ class _Context:
         keys = [task.key for task in tasks]
         records: list[dict | None] = [self.cache.get(key) for key in keys]
         todo = [i for i, rec in enumerate(records) if rec is None]
-        self.cached += len(tasks) - len(todo)
         cache_dir = str(self.results_dir / "cache")
         with tqdm(
             total=len(tasks), initial=len(tasks) - len(todo), desc=f"{self.name}: {stage}", disable=not self.progress,
             unit="opt", leave=False,
         ) as bar:
             if len(todo) <= 1 or self.n_jobs == 1:
-                results = ((i, _solve(tasks[i], keys[i], cache_dir)) for i in todo)
+                results = (_solve(i, tasks[i], keys[i], cache_dir) for i in todo)
             else:
                 parallel = Parallel(n_jobs=self.n_jobs, return_as="generator_unordered")
-                results = parallel(delayed(_indexed_solve)(i, tasks[i], keys[i], cache_dir) for i in todo)
+                results = parallel(delayed(_solve)(i, tasks[i], keys[i], cache_dir) for i in todo)
             for i, record in results:
                 records[i] = record
-                self.computed += 1
                 bar.update()
         return [_labelled(task.labels, rec, self) for task, rec in zip(tasks, records)]
-
-
-def _indexed_solve(i: int, task: _Task, key: str, cache_dir: str) -> tuple[int, dict]:
-    return i, _solve(task, key, cache_dir)
 
 
 def _labelled(labels: Mapping, record: Mapping, ctx: _Context) -> dict:
