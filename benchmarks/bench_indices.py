@@ -24,7 +24,7 @@ import scipy.linalg
 from threadpoolctl import threadpool_limits
 
 from iwmlib import Design, Road, absorber, iwm_model, jm_grid, state_space
-from iwmlib.batch import BatchEvaluator
+from iwmlib.indices.batch import BatchEvaluator
 
 LAYOUTS = ["III-2", "III-3", "III-4", "III-5", "III-6", "III-7"]
 BOUNDS = {"k": (3.0, 7.0), "c": (2.0, 5.0), "b": (0.0, 4.0)}  # log10 [N/m], [N s/m], [kg]

@@ -5,9 +5,12 @@ performance of an in-wheel motor system*, Vehicle System Dynamics 62(8), 2024.
 """
 
 from .indices import Indices, default_indices, evaluate, jm_grid
-from .model import SLOTS, Design, LumpedModel, build_model, iwm_model, quarter_car_model, state_space, three_mass_model
+from .model import Design, LumpedModel, build_model, iwm_model, quarter_car_model, three_mass_model
 from .networks import LAYOUTS, Absorber, absorber, parse_absorber_spec
-from .parameters import Road, VehicleParameters
+from .parameters import VehicleParameters
+from .quantities import SLOTS
+from .realisation import state_space
+from .road import Road
 
 __version__ = "0.1.0"
 

@@ -1,88 +1,142 @@
-"""The ``iwm`` command line.
+"""The ``iwm`` command line: the top floor, owning every command.
 
-``iwm indices`` evaluates one design::
+Commands::
 
-    iwm indices --strut III-2:k=2e4,c=3000,b=150 --json
+    iwm indices --strut III-2:k=2e4,c=3000,b=150 --json   # one design
+    iwm optimise bushes --profile full                     # one study
+    iwm results                                            # the stored study runs
+    iwm reproduce --only strut -p speed_kmh=90             # notebooks and the book
 
-Bad input (unknown layout or parameter, missing or negative element value,
-non-finite number) exits with status 2 and a one-line message naming it.
-Sub-commands of other modules register themselves through
-:data:`SUBCOMMANDS`.
+Exit status: 0 on success; 1 when a design is unstable (``indices``) or a
+notebook or the book build failed; 2 for bad input (unknown layout or
+parameter, a missing, negative, out-of-range or non-finite value, an option
+given twice) and for a path that cannot be used, each with a one-line
+message; 130 when interrupted (what was computed stays cached). Anything
+else is a bug and raises.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import sys
-from typing import Callable, Sequence
-
-import numpy as np
+import time
+import warnings
+from pathlib import Path
+from typing import Iterator, Sequence
 
 from .indices import evaluate
 from .model import MODELS, Design, build_model
 from .networks import parse_absorber_spec
-from .parameters import Road, VehicleParameters
+from .optimise import METHODS
+from .parameters import VehicleParameters
+from .quantities import DEFAULT_KAPPA, DEFAULT_SPEED_KMH, INDICES
+from .road import Road
 
-__all__ = ["main", "build_parser", "parse_assignments", "SUBCOMMANDS"]
+__all__ = ["main", "build_parser", "parse_assignments", "UsageError"]
 
 
-class UsageError(ValueError):
+class UsageError(Exception):
     """Bad command-line input; reported as one line, exit status 2."""
 
 
+class Failure(Exception):
+    """A notebook or the book build failed; reported as one line, exit status 1."""
+
+
+@contextlib.contextmanager
+def _as_usage_error() -> Iterator[None]:
+    """Report the ``ValueError`` of building inputs from the command line as bad input."""
+    try:
+        yield
+    except ValueError as exc:
+        raise UsageError(exc.args[0] if exc.args else str(exc)) from None
+
+
 def parse_assignments(items: Sequence[str], what: str = "parameter") -> dict[str, float]:
-    """Parse ``NAME=VALUE`` strings into a dict of finite floats.
+    """Parse ``NAME=VALUE`` strings into a dict of finite floats; a name given twice is refused.
 
     Raises
     ------
     UsageError
-        Naming the malformed item.
+        Naming the malformed or repeated item.
     """
     out: dict[str, float] = {}
     for item in items:
         name, eq, text = item.partition("=")
-        if not eq or not name.strip():
+        name = name.strip()
+        if not eq or not name:
             raise UsageError(f"expected {what} as NAME=VALUE, got {item!r}")
+        if name in out:
+            raise UsageError(f"{what} {name!r} is given twice")
         try:
             value = float(text)
         except ValueError:
-            raise UsageError(f"{what} {name.strip()!r}: {text!r} is not a number") from None
+            raise UsageError(f"{what} {name!r}: {text!r} is not a number") from None
         if not math.isfinite(value):
-            raise UsageError(f"{what} {name.strip()!r} must be finite, got {text!r}")
-        out[name.strip()] = value
+            raise UsageError(f"{what} {name!r} must be finite, got {text!r}")
+        out[name] = value
     return out
+
+
+class _Once(argparse.Action):
+    """Store an option's value, refusing the option given twice."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        if getattr(namespace, f"_seen_{self.dest}", False):
+            parser.error(f"{option_string} is given twice")
+        setattr(namespace, f"_seen_{self.dest}", True)
+        setattr(namespace, self.dest, values)
 
 
 def _add_vehicle_options(parser: argparse.ArgumentParser, with_model: bool = True) -> None:
     """Add --model (optional), --param, --speed-kmh and --kappa to ``parser``."""
     if with_model:
-        parser.add_argument("--model", choices=sorted(MODELS), default="iwm", help="vehicle model (default: iwm)")
+        parser.add_argument(
+            "--model", choices=sorted(MODELS), default="iwm", action=_Once, help="vehicle model (default: iwm)"
+        )
     parser.add_argument(
         "--param",
         action="append",
         default=[],
         metavar="NAME=VALUE",
-        help="override a vehicle parameter (m1, m2, m31, m32, m33 [kg]; k1, k2, k31, k32, k41, k42 [N/m]); repeatable",
+        help="override a vehicle parameter (m1, m2, m31, m32, m33 [kg]; k1, k2, k31, k32, k41, k42 [N/m]); "
+        "repeatable, once per name",
     )
-    parser.add_argument("--speed-kmh", type=float, default=60.0, help="vehicle speed [km/h] (default 60)")
-    parser.add_argument("--kappa", type=float, default=5e-7, help="road roughness [m^3/cycle] (default 5e-7)")
+    parser.add_argument(
+        "--speed-kmh", type=float, default=DEFAULT_SPEED_KMH, action=_Once, help="vehicle speed [km/h] (default 60)"
+    )
+    parser.add_argument(
+        "--kappa", type=float, default=DEFAULT_KAPPA, action=_Once, help="road roughness [m^3/cycle] (default 5e-7)"
+    )
 
 
-def vehicle_from_args(args: argparse.Namespace):
-    """(model, road) from the options of :func:`_add_vehicle_options`."""
-    params = VehicleParameters().with_overrides(parse_assignments(args.param))
-    return build_model(args.model, params), Road.from_kmh(args.speed_kmh, args.kappa)
+def _vehicle(args: argparse.Namespace) -> tuple[VehicleParameters, Road]:
+    """(vehicle, road) from the options of :func:`_add_vehicle_options`, checked."""
+    overrides = parse_assignments(args.param)
+    with _as_usage_error():
+        return VehicleParameters().with_overrides(overrides), Road.from_kmh(args.speed_kmh, args.kappa)
+
+
+def _cached_count(results_dir: str | Path) -> int:
+    return sum(1 for _ in (Path(results_dir) / "cache").glob("*.json"))
+
+
+# --------------------------------------------------------------------------
+# iwm indices
 
 
 def _cmd_indices(args: argparse.Namespace) -> int:
-    model, road = vehicle_from_args(args)
-    design = Design(
-        strut=parse_absorber_spec(args.strut),
-        stator_bush=parse_absorber_spec(args.stator_bush),
-        rotor_bush=parse_absorber_spec(args.rotor_bush),
-    )
+    params, road = _vehicle(args)
+    with _as_usage_error():
+        model = build_model(args.model, params)
+        design = Design(
+            strut=parse_absorber_spec(args.strut),
+            stator_bush=parse_absorber_spec(args.stator_bush),
+            rotor_bush=parse_absorber_spec(args.rotor_bush),
+        )
     result = evaluate(design, model, road, method=args.method)
     finite = all(v is None or math.isfinite(v) for v in (result.J1, result.J3, result.Jm))
     if args.json:
@@ -93,51 +147,208 @@ def _cmd_indices(args: argparse.Namespace) -> int:
     print(f"model {model.name}, V = {road.speed_kmh:g} km/h, kappa = {road.kappa:g} m^3/cycle")
     for slot in model.slots:
         print(f"  {slot:<12} {design[slot].spec()}")
-    rows = [("J1", "body acceleration", result.J1, "m/s^2", 1.0), ("J3", "tyre load", result.J3, "N", 1.0)]
-    if result.Jm is not None:
-        rows.append(("Jm", "gap deformation, 0-25 Hz (Eq. 6)", result.Jm, "um", 1e6))
-        rows.append(("Jm_H2", "gap deformation, full band (Eq. A9)", result.Jm_H2, "um", 1e6))
-    width = max(len(r[1]) for r in rows)
-    for key, label, value, unit, factor in rows:
-        print(f"{key:<6} {label:<{width}}  {value * factor:12.6g} {unit}")
+    names = [name for name in INDICES if getattr(result, name) is not None]
+    width = max(len(INDICES[name].label) for name in names)
+    for name in names:
+        quantity = INDICES[name]
+        value = quantity.display(getattr(result, name))
+        print(f"{name:<6} {quantity.label:<{width}}  {value:12.6g} {quantity.ascii_unit}")
     return 0 if finite else 1
 
 
 def _setup_indices(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("indices", help="evaluate J1, J3 and Jm of one design", description="Evaluate one design.")
     _add_vehicle_options(p)
-    p.add_argument("--strut", default="I-1:c=5000", metavar="SPEC", help="strut network H, LAYOUT:k=..,c=..,b=.. (default I-1:c=5000)")
-    p.add_argument("--stator-bush", default="I-1:c=1000", metavar="SPEC", help="stator bush network G (default I-1:c=1000)")
-    p.add_argument("--rotor-bush", default="I-1:c=1000", metavar="SPEC", help="rotor bush network Y (default I-1:c=1000)")
-    p.add_argument("--method", choices=("polynomial", "state-space"), default="polynomial", help="evaluation method")
+    p.add_argument(
+        "--strut", default="I-1:c=5000", metavar="SPEC", action=_Once,
+        help="strut network H, LAYOUT:k=..,c=..,b=.. (default I-1:c=5000)",
+    )
+    p.add_argument(
+        "--stator-bush", default="I-1:c=1000", metavar="SPEC", action=_Once,
+        help="stator bush network G (default I-1:c=1000)",
+    )
+    p.add_argument(
+        "--rotor-bush", default="I-1:c=1000", metavar="SPEC", action=_Once,
+        help="rotor bush network Y (default I-1:c=1000)",
+    )
+    p.add_argument(
+        "--method", choices=("polynomial", "state-space"), default="polynomial", action=_Once,
+        help="evaluation route (default polynomial)",
+    )
     p.add_argument("--json", action="store_true", help='print {"J1": .., "J3": .., "Jm": ..} in SI units (Jm in m)')
     p.set_defaults(func=_cmd_indices)
 
 
-#: Functions that add a sub-command to the parser (name -> setup).
-SUBCOMMANDS: dict[str, Callable[[argparse._SubParsersAction], None]] = {"indices": _setup_indices}
+# --------------------------------------------------------------------------
+# iwm optimise STUDY
+
+
+def _cmd_optimise(args: argparse.Namespace) -> int:
+    from .studies import STUDIES, format_summary, run_inputs, run_study, summarise
+    from .studies.catalogue import _context
+    from .studies.store import run_key, run_path
+
+    if args.study not in STUDIES:
+        raise UsageError(f"unknown study {args.study!r}; known: {', '.join(STUDIES)}")
+    params, road = _vehicle(args)
+    with _as_usage_error():
+        ctx = _context(
+            args.study, args.profile, params, road, args.method, args.seed, args.jobs, args.results_dir, False, None
+        )
+    args._results_dir = args.results_dir
+    started = time.perf_counter()
+    records = run_study(
+        args.study,
+        args.profile,
+        params=params,
+        road=road,
+        method=args.method,
+        seed=args.seed,
+        n_jobs=args.jobs,
+        results_dir=args.results_dir,
+        progress=not args.no_progress,
+    )
+    path = run_path(args.results_dir, args.study, run_key(run_inputs(ctx)))
+    print(
+        f"study {args.study} ({args.profile} profile, method {ctx.method}): {len(records)} records -> {path}"
+        f" in {time.perf_counter() - started:.1f} s"
+    )
+    rows = summarise(args.study, records)
+    if not rows:
+        print(f"no feasible optimum: every design tried breaks a constraint ({len(records)} records)")
+        return 0
+    print(format_summary(rows))
+    return 0
+
+
+def _setup_optimise(sub: argparse._SubParsersAction) -> None:
+    from .studies import PROFILES, STUDIES
+
+    p = sub.add_parser(
+        "optimise",
+        help="run one of the paper's optimisation studies",
+        description="Run (or resume from the cache) one optimisation study and print its best results. "
+        f"Studies: {', '.join(STUDIES)}.",
+    )
+    p.add_argument("study", metavar="STUDY", help=f"one of: {', '.join(STUDIES)}")
+    p.add_argument("--profile", choices=PROFILES, default="quick", action=_Once, help="budgets (default quick)")
+    p.add_argument("--method", choices=METHODS, default=None, action=_Once, help="optimiser (default fast)")
+    p.add_argument("--seed", type=int, default=0, action=_Once, help="random seed (default 0)")
+    p.add_argument("--jobs", type=int, default=None, action=_Once, help="parallel workers (default: all CPUs)")
+    p.add_argument(
+        "--results-dir", default="results", action=_Once, help="where results and the cache go (default results)"
+    )
+    _add_vehicle_options(p, with_model=False)
+    p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    p.set_defaults(func=_cmd_optimise)
+
+
+# --------------------------------------------------------------------------
+# iwm results
+
+
+def _cmd_results(args: argparse.Namespace) -> int:
+    from .studies import list_runs
+
+    runs = [run for run in list_runs(args.results_dir) if args.study in (None, run.study)]
+    if not runs:
+        print(f"no stored study runs in {args.results_dir}")
+        return 0
+    for run in runs:
+        print(run.describe())
+    return 0
+
+
+def _setup_results(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("results", help="list the stored study runs", description="List the stored study runs.")
+    p.add_argument("--results-dir", default="results", action=_Once, help="results directory (default results)")
+    p.add_argument("--study", default=None, action=_Once, help="only this study")
+    p.set_defaults(func=_cmd_results)
+
+
+# --------------------------------------------------------------------------
+# iwm reproduce
+
+
+def _cmd_reproduce(args: argparse.Namespace) -> int:
+    from .book.chapters import project_root
+    from .book.parameters import parse_parameter
+    from .book.pipeline import BookBuildFailed, ChapterFailed, InputError, reproduce
+
+    with _as_usage_error():
+        parameters = dict(parse_parameter(item) for item in args.parameter)
+        root = project_root()
+    args._results_dir = args.results_dir or root / "results"
+    try:
+        reproduce(
+            profile=args.profile,
+            only=args.only,
+            parameters=parameters,
+            build=not args.no_build,
+            results_dir=args.results_dir,
+            book_dir=args.book_dir,
+            root=root,
+        )
+    except InputError as exc:
+        raise UsageError(str(exc)) from None
+    except Failure as exc:
+        raise Failure(str(exc)) from None
+    return 0
+
+
+def _setup_reproduce(sub: argparse._SubParsersAction) -> None:
+    from .book.chapters import CHAPTERS
+    from .book.run import PROFILES
+
+    p = sub.add_parser(
+        "reproduce",
+        help="run the notebooks (papermill) and build the book",
+        description="Run the book's notebooks with papermill in dependency order and build the book with Jupyter Book.",
+    )
+    p.add_argument("--profile", choices=PROFILES, default="full", action=_Once, help="optimisation profile (default full)")
+    p.add_argument(
+        "--only",
+        action="append",
+        metavar="NAME[,NAME]",
+        help="run only these chapters: " + ", ".join(f"{ch.short} ({ch.number})" for ch in CHAPTERS),
+    )
+    p.add_argument(
+        "-p",
+        "--parameter",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="notebook parameter, value read as YAML (e.g. speed_kmh=90, 'params={m2: 380}'); repeatable",
+    )
+    p.add_argument("--no-build", action="store_true", help="execute the notebooks but do not build the book")
+    p.add_argument("--results-dir", default=None, metavar="DIR", action=_Once, help="study results (default results/)")
+    p.add_argument(
+        "--book-dir",
+        default=None,
+        metavar="DIR",
+        action=_Once,
+        help="build the book in DIR (sources copied there) instead of the project root",
+    )
+    p.set_defaults(func=_cmd_reproduce)
+
+
+# --------------------------------------------------------------------------
+# entry point
+
+_COMMANDS = (_setup_indices, _setup_optimise, _setup_results, _setup_reproduce)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The ``iwm`` argument parser with every registered sub-command."""
-    _register_optional_subcommands()
+    """The ``iwm`` argument parser with every sub-command."""
     parser = argparse.ArgumentParser(prog="iwm", description="Inerter-integrated absorbers for an in-wheel motor.")
     sub = parser.add_subparsers(dest="command", required=True)
-    for setup in SUBCOMMANDS.values():
+    for setup in _COMMANDS:
         setup(sub)
     return parser
 
 
-def _register_optional_subcommands() -> None:
-    """Import the modules whose sub-commands live beside their code."""
-    import importlib
-
-    for module in ("iwmlib.studies", "iwmlib.reproduce"):
-        try:
-            importlib.import_module(module)
-        except ModuleNotFoundError as exc:
-            if exc.name != module:
-                raise
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    print(f"iwm: warning: {message}", file=sys.stderr)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -145,17 +356,25 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.func(args) or 0)
-    except np.linalg.LinAlgError:  # a numerical failure is not bad input
-        raise
-    except (ValueError, KeyError) as exc:  # bad input: one line, status 2
-        message = exc.args[0] if exc.args else str(exc)
-        print(f"iwm: error: {message}", file=sys.stderr)
+        with warnings.catch_warnings():
+            warnings.showwarning = _show_warning
+            return int(args.func(args) or 0)
+    except UsageError as exc:
+        print(f"iwm: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:  # a path that cannot be used: not a bug
+        where = f": {exc.filename}" if exc.filename else ""
+        print(f"iwm: error: {exc.strerror or exc}{where}", file=sys.stderr)
+        return 2
+    except Failure as exc:
+        print(f"iwm: error: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        results_dir = getattr(args, "_results_dir", None)
+        cached = f"; {_cached_count(results_dir)} results cached, rerun to resume" if results_dir else ""
+        print(f"iwm: interrupted{cached}", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":  # pragma: no cover
-    # run the imported module, where the other modules register their sub-commands
-    from iwmlib.cli import main as _main
-
-    sys.exit(_main())
+    sys.exit(main())

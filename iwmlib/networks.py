@@ -35,6 +35,7 @@ from typing import Mapping, Union
 import numpy as np
 
 from . import polynomials as poly
+from .quantities import ELEMENT_RANGE, ELEMENT_UNITS
 
 __all__ = [
     "Spring",
@@ -358,15 +359,26 @@ def _validated_values(name: str, tree: Network, values: Mapping[str, object]) ->
     removable = removable_symbols(tree)
     checked = {}
     for sym in needed:
-        arr = np.asarray(values[sym], dtype=float) if not isinstance(values[sym], str) else None
-        if arr is None:
+        if isinstance(values[sym], (str, bytes, bool, np.bool_)):
             raise ValueError(f"{name} element {sym} must be a number, got {values[sym]!r}")
+        try:
+            arr = np.asarray(values[sym], dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"{name} element {sym} must be a number, got {values[sym]!r}") from None
         if not np.all(np.isfinite(arr)):
             raise ValueError(f"{name} element {sym} must be finite, got {values[sym]!r}")
         low_ok = arr >= 0.0 if sym in removable else arr > 0.0
         if not np.all(low_ok):
             what = "non-negative" if sym in removable else "positive"
             raise ValueError(f"{name} element {sym} must be {what}, got {values[sym]!r}")
+        low, high = ELEMENT_RANGE
+        outside = (arr != 0.0) & ((arr < low) | (arr > high))
+        if np.any(outside):
+            bad = float(np.atleast_1d(arr)[np.atleast_1d(outside)][0])
+            raise ValueError(
+                f"{name} element {sym} = {bad:g} is outside {low:g} to {high:g} [{ELEMENT_UNITS[sym]}], "
+                "the range in which the evaluation is tested"
+            )
         checked[sym] = float(arr) if arr.ndim == 0 else arr
     return checked
 

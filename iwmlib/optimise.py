@@ -49,11 +49,13 @@ import scipy.optimize
 from scipy.stats import qmc
 from threadpoolctl import threadpool_limits
 
-from .batch import BatchEvaluator
-from .indices import Indices, evaluate
-from .model import SLOTS, Design, iwm_model
+from ._validation import check_positive_finite, check_seed
+from .indices import BatchEvaluator, Indices, evaluate
+from .model import Design, iwm_model
 from .networks import LAYOUTS, PARALLEL_SPRING_LAYOUTS, absorber, symbols
-from .parameters import Road, VehicleParameters, check_positive_finite
+from .parameters import VehicleParameters
+from .quantities import SLOTS
+from .road import Road
 
 __all__ = [
     "OBJECTIVES",
@@ -71,7 +73,7 @@ __all__ = [
     "algorithm_settings",
     "default_design_indices",
     "design_from_record",
-    "seed_from_record",
+    "start_point_from_record",
 ]
 
 #: Indices that can be minimised.
@@ -345,7 +347,7 @@ def design_from_record(record: Mapping) -> Design:
     return Design(**absorbers)
 
 
-def seed_from_record(record: Mapping, problem: Problem) -> dict[str, float]:
+def start_point_from_record(record: Mapping, problem: Problem) -> dict[str, float]:
     """Element values of ``record`` usable as a start point of ``problem``.
 
     Takes the values of every variable location whose layout in the record
@@ -443,23 +445,23 @@ class _Search:
         """Points clipped into the bounds."""
         return np.clip(X, self.bounds[:, 0], self.bounds[:, 1])
 
-    def start_points(self, seeds: Sequence[Mapping[str, float]], fill: np.ndarray) -> np.ndarray:
-        """Replace the first rows of ``fill`` by the (partial) seeds, in log10 space."""
+    def start_points(self, points: Sequence[Mapping[str, float]], fill: np.ndarray) -> np.ndarray:
+        """Replace the first rows of ``fill`` by the (partial) start points, in log10 space."""
         X = np.array(fill, dtype=float)
         variables = self.problem.variables
-        for row, seed in zip(range(len(X)), seeds):
-            for name, value in seed.items():
+        for row, point in zip(range(len(X)), points):
+            for name, value in point.items():
                 X[row, variables.index(name)] = math.log10(value)
         return self.clip(X)
 
 
-def _check_seeds(problem: Problem, seeds: Iterable[Mapping[str, float]] | None) -> list[dict[str, float]]:
+def _check_start_points(problem: Problem, points: Iterable[Mapping[str, float]] | None) -> list[dict[str, float]]:
     checked = []
-    for seed in seeds or ():
-        if not isinstance(seed, Mapping):
-            raise ValueError(f"a start point must be a mapping of 'slot.symbol' to value, got {seed!r}")
+    for point in points or ():
+        if not isinstance(point, Mapping):
+            raise ValueError(f"a start point must be a mapping of 'slot.symbol' to value, got {point!r}")
         out = {}
-        for name, value in seed.items():
+        for name, value in point.items():
             if name not in problem.variables:
                 raise ValueError(f"start point names {name!r}, which is not a variable; variables: {', '.join(problem.variables)}")
             out[name] = check_positive_finite(name, value)
@@ -550,13 +552,13 @@ def _slsqp(search: _Search, x0: np.ndarray) -> None:
 _DE_OPTIONS = {"strategy": "randtobest1bin", "mutation": (0.5, 1.0), "recombination": 0.7, "tol": 0.0, "atol": 1e-10}
 
 
-def _fast(search: _Search, budget: Budget, seed: int, seeds: list[dict[str, float]]) -> int:
+def _fast(search: _Search, budget: Budget, seed: int, start_points: list[dict[str, float]]) -> int:
     """Differential evolution, then SLSQP from the best distinct members; returns the global stage's evaluations."""
     rng = np.random.default_rng(seed)
     size = max(5, budget.population * search.dim)
     unit = qmc.LatinHypercube(d=search.dim, rng=rng).random(size)
     lhs = search.bounds[:, 0] + unit * (search.bounds[:, 1] - search.bounds[:, 0])
-    init = search.start_points(seeds, lhs)
+    init = search.start_points(start_points, lhs)
     result = scipy.optimize.differential_evolution(
         lambda xt: search.score(xt.T),
         search.bounds,
@@ -625,14 +627,14 @@ def _seeded_pattern_search(**kwargs):
     return SeededPatternSearch(**kwargs)
 
 
-def _paper(search: _Search, budget: Budget, seed: int, seeds: list[dict[str, float]]) -> int:
+def _paper(search: _Search, budget: Budget, seed: int, start_points: list[dict[str, float]]) -> int:
     """Particle swarm, then pattern search, then Nelder-Mead (the paper's cascade); returns the swarm's evaluations."""
     from pymoo.algorithms.soo.nonconvex.pso import PSO
     from pymoo.optimize import minimize as pymoo_minimize
 
     rng = np.random.default_rng(seed)
     size = max(5, budget.population * search.dim)
-    init = search.start_points(seeds, _log_spaced_particles(search, size, rng))
+    init = search.start_points(start_points, _log_spaced_particles(search, size, rng))
     problem = _pymoo_problem(search)
     swarm = pymoo_minimize(
         problem, PSO(pop_size=size, sampling=init), ("n_gen", budget.generations), seed=seed, verbose=False
@@ -804,7 +806,7 @@ def optimise(
     budget: Budget | None = None,
     seed: int = 0,
     *,
-    seeds: Iterable[Mapping[str, float]] | None = None,
+    start_points: Iterable[Mapping[str, float]] | None = None,
 ) -> OptimisationResult:
     """Minimise ``problem.objective`` subject to its constraints.
 
@@ -819,7 +821,7 @@ def optimise(
         Effort; :data:`DEFAULT_BUDGETS` of the method by default.
     seed : int
         Seed of every random choice; equal inputs give equal results.
-    seeds : iterable of mapping, optional
+    start_points : iterable of mapping, optional
         Start points placed in the initial population: ``{"slot.symbol":
         value}`` in SI units, possibly partial (missing values are taken
         from the regular initial sample), clipped into the bounds.
@@ -841,9 +843,8 @@ def optimise(
     budget = DEFAULT_BUDGETS[method] if budget is None else budget
     if not isinstance(budget, Budget):
         raise ValueError(f"budget must be an iwmlib.optimise.Budget, got {budget!r}")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
-    start_points = _check_seeds(problem, seeds)
+    seed = check_seed(seed)
+    start_points = _check_start_points(problem, start_points)
     started = time.perf_counter()
     with threadpool_limits(1):
         search = _Search(problem)

@@ -15,7 +15,7 @@ compare layouts by topology, not by name.
 
 from __future__ import annotations
 
-__all__ = ["PAPER_RESULTS", "PAPER_DEFAULT", "paper_change"]
+__all__ = ["PAPER_RESULTS", "PAPER_DEFAULT"]
 
 #: Benchmark indices of the default design, Eq. 7 (printed to 4 significant figures).
 PAPER_DEFAULT: dict[str, float] = {"J1": 1.473, "J3": 928.5, "Jm": 2.265e-6}
@@ -142,11 +142,3 @@ PAPER_RESULTS: dict[str, dict] = {
         "note": "worst case of Y damping and inertance +-20 %",
     },
 }
-
-
-def paper_change(name: str) -> float | None:
-    """The paper's change from default [%] for entry ``name`` of :data:`PAPER_RESULTS` (None if not stated)."""
-    try:
-        return PAPER_RESULTS[name]["change_percent"]
-    except KeyError:
-        raise ValueError(f"unknown paper result {name!r}; known: {', '.join(PAPER_RESULTS)}") from None

@@ -9,40 +9,17 @@ Technol. 61, 2012) did not survive extraction and could not be recovered.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, fields, replace
-from typing import Any, Mapping
+from typing import Mapping
+
+from ._validation import check_in_range
+from .quantities import MASS_RANGE, STIFFNESS_RANGE
 
 __all__ = [
     "VehicleParameters",
-    "Road",
     "TABLE1_PROVENANCE",
     "PARAMETER_DESCRIPTIONS",
-    "check_positive_finite",
 ]
-
-
-def check_positive_finite(name: str, value: Any) -> float:
-    """Return ``value`` as a float, or raise ``ValueError`` naming ``name``.
-
-    Parameters
-    ----------
-    name : str
-        Name of the quantity, used in the error message.
-    value : float
-        Value to check; must be a finite real number > 0.
-    """
-    if isinstance(value, (bool, str, bytes)):
-        raise ValueError(f"{name} must be a number, got {value!r}")
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(number):
-        raise ValueError(f"{name} must be finite, got {number!r}")
-    if number <= 0.0:
-        raise ValueError(f"{name} must be positive, got {number!r}")
-    return number
 
 
 @dataclass(frozen=True)
@@ -97,7 +74,10 @@ class VehicleParameters:
 
     def __post_init__(self) -> None:
         for f in fields(self):
-            object.__setattr__(self, f.name, check_positive_finite(f.name, getattr(self, f.name)))
+            low, high = MASS_RANGE if f.name.startswith("m") else STIFFNESS_RANGE
+            unit = "kg" if f.name.startswith("m") else "N/m"
+            value = check_in_range(f.name, getattr(self, f.name), low, high, unit, "the range in which the model is tested")
+            object.__setattr__(self, f.name, value)
 
     @property
     def unsprung_mass(self) -> float:
@@ -159,49 +139,3 @@ PARAMETER_DESCRIPTIONS: dict[str, tuple[str, str]] = {
     "k41": ("wheel bearing stiffness (m1-m31)", "N/m"),
     "k42": ("motor bearing stiffness (m32-m33)", "N/m"),
 }
-
-
-@dataclass(frozen=True)
-class Road:
-    """A random road traversed at constant speed (paper Appendix B).
-
-    The road displacement spectrum is S(n) = kappa |n|^-2 over wavenumber n
-    [cycle/m]; traversed at speed V it makes the road *velocity* white noise.
-
-    Parameters
-    ----------
-    speed : float
-        Vehicle speed V [m/s]. The paper uses 60 km/h (see :meth:`from_kmh`).
-    kappa : float
-        Road roughness kappa [m^3/cycle]. The paper uses 5e-7.
-    """
-
-    speed: float = 60.0 / 3.6
-    kappa: float = 5e-7
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "speed", check_positive_finite("speed", self.speed))
-        object.__setattr__(self, "kappa", check_positive_finite("kappa", self.kappa))
-
-    @classmethod
-    def from_kmh(cls, speed_kmh: float = 60.0, kappa: float = 5e-7) -> "Road":
-        """Road at ``speed_kmh`` [km/h] with roughness ``kappa`` [m^3/cycle]."""
-        return cls(speed=check_positive_finite("speed_kmh", speed_kmh) / 3.6, kappa=kappa)
-
-    @property
-    def speed_kmh(self) -> float:
-        """Vehicle speed [km/h]."""
-        return self.speed * 3.6
-
-    @property
-    def h2_scale(self) -> float:
-        """Factor 2 pi sqrt(kappa V) of the paper's Eqs. 4, 5 and A9 [m s^-1/2].
-
-        An index is ``J = h2_scale * ||F||_2`` where ``F`` is the transfer
-        function from road *velocity* to the output (body acceleration, tyre
-        force or gap deformation), so the unit of J is that of the output.
-        (kappa is quoted in m^3/cycle after Smith & Wang 2004; with
-        S(n) = kappa n^-2 and n in cycle/m it is dimensionally m cycle,
-        hence the unit here.)
-        """
-        return 2.0 * math.pi * math.sqrt(self.kappa * self.speed)

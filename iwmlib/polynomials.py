@@ -3,7 +3,7 @@
 Coefficients are in *ascending* powers along the last axis (``a[..., i]``
 multiplies ``s**i``); leading axes are a batch of designs. Exact (rational
 arithmetic) counterparts for one-off precomputation live in
-:mod:`iwmlib.exact`.
+:mod:`iwmlib.indices.rational`.
 """
 
 from __future__ import annotations

@@ -66,14 +66,15 @@ here, like the paper, uses the pure n^-2 law at all wavenumbers.
 from __future__ import annotations
 
 import math
-import numbers
 from dataclasses import dataclass
 
 import numpy as np
 
-from .parameters import Road, check_positive_finite
+from ._validation import check_in_range, check_positive_finite, check_seed
+from .quantities import DEFAULT_KAPPA, DEFAULT_SPEED_KMH, KAPPA_RANGE, KMH, SPEED_RANGE
 
 __all__ = [
+    "Road",
     "ISO8608_N0",
     "ISO8608_CLASSES",
     "ISO8608_GD0",
@@ -85,6 +86,53 @@ __all__ = [
     "iso8608_class",
     "iso8608_road",
 ]
+
+@dataclass(frozen=True)
+class Road:
+    """A random road traversed at constant speed (paper Appendix B).
+
+    The road displacement spectrum is S(n) = kappa |n|^-2 over wavenumber n
+    [cycle/m]; traversed at speed V it makes the road *velocity* white noise.
+
+    Parameters
+    ----------
+    speed : float
+        Vehicle speed V [m/s]. The paper uses 60 km/h (see :meth:`from_kmh`).
+    kappa : float
+        Road roughness kappa [m^3/cycle]. The paper uses 5e-7.
+    """
+
+    speed: float = DEFAULT_SPEED_KMH * KMH
+    kappa: float = DEFAULT_KAPPA
+
+    def __post_init__(self) -> None:
+        why = "the range in which the model is tested"
+        object.__setattr__(self, "speed", check_in_range("speed", self.speed, *SPEED_RANGE, "m/s", why))
+        object.__setattr__(self, "kappa", check_in_range("kappa", self.kappa, *KAPPA_RANGE, "m^3/cycle", why))
+
+    @classmethod
+    def from_kmh(cls, speed_kmh: float = DEFAULT_SPEED_KMH, kappa: float = DEFAULT_KAPPA) -> "Road":
+        """Road at ``speed_kmh`` [km/h] with roughness ``kappa`` [m^3/cycle]."""
+        return cls(speed=check_positive_finite("speed_kmh", speed_kmh) * KMH, kappa=kappa)
+
+    @property
+    def speed_kmh(self) -> float:
+        """Vehicle speed [km/h]."""
+        return self.speed / KMH
+
+    @property
+    def h2_scale(self) -> float:
+        """Factor 2 pi sqrt(kappa V) of the paper's Eqs. 4, 5 and A9 [m s^-1/2].
+
+        An index is ``J = h2_scale * ||F||_2`` where ``F`` is the transfer
+        function from road *velocity* to the output (body acceleration, tyre
+        force or gap deformation), so the unit of J is that of the output.
+        (kappa is quoted in m^3/cycle after Smith & Wang 2004; with
+        S(n) = kappa n^-2 and n in cycle/m it is dimensionally m cycle,
+        hence the unit here.)
+        """
+        return 2.0 * math.pi * math.sqrt(self.kappa * self.speed)
+
 
 #: Reference wavenumber of ISO 8608 [cycle/m].
 ISO8608_N0 = 0.1
@@ -98,16 +146,6 @@ def _check_road(road: Road) -> Road:
     if not isinstance(road, Road):
         raise ValueError(f"road must be an iwmlib Road, got {type(road).__name__}")
     return road
-
-
-def _check_seed(seed):
-    if seed is None:
-        return None
-    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
-        raise ValueError(f"seed must be a non-negative integer or None, got {seed!r}")
-    if seed < 0:
-        raise ValueError(f"seed must be non-negative, got {seed!r}")
-    return int(seed)
 
 
 def _sample_count(duration: float, fs: float) -> int:
@@ -169,7 +207,7 @@ class RoadProfile:
             object.__setattr__(self, name, a)
         if self.road is not None:
             _check_road(self.road)
-        object.__setattr__(self, "seed", _check_seed(self.seed))
+        object.__setattr__(self, "seed", check_seed(self.seed, allow_none=True))
 
     @classmethod
     def from_velocity(cls, velocity, fs: float, road: Road | None = None, seed: int | None = None) -> "RoadProfile":
@@ -263,7 +301,7 @@ def random_road(road: Road, duration: float, fs: float, seed: int | None = 0) ->
     road = _check_road(road)
     n = _sample_count(duration, fs)
     fs = float(fs)
-    seed = _check_seed(seed)
+    seed = check_seed(seed, allow_none=True)
     rng = np.random.default_rng(seed)
     v = rng.standard_normal(n) * math.sqrt(road_velocity_variance(road, fs))
     return RoadProfile.from_velocity(v, fs, road=road, seed=seed)

@@ -47,9 +47,10 @@ import numpy as np
 import scipy.linalg
 import scipy.signal
 
-from .model import Design, LumpedModel, StateSpace, iwm_model, state_space
-from .parameters import Road, check_positive_finite
-from .road import RoadProfile, random_road, road_velocity_variance
+from ._validation import check_positive_finite
+from .model import Design, LumpedModel, iwm_model
+from .realisation import StateSpace, state_space
+from .road import Road, RoadProfile, random_road, road_velocity_variance
 
 __all__ = [
     "DEFAULT_FS",

@@ -27,13 +27,16 @@ Riemann-sum error of Eq. 6).
 from __future__ import annotations
 
 import math
+from typing import Any, Mapping
 
 import numpy as np
 import scipy.signal
 import scipy.stats
 
-from .model import Design, LumpedModel, StateSpace, iwm_model, state_space
-from .parameters import Road, check_positive_finite
+from ._validation import check_positive_finite
+from .model import Design, LumpedModel, iwm_model
+from .realisation import StateSpace, state_space
+from .road import Road
 
 __all__ = [
     "DEFAULT_SEGMENT_DURATION",
@@ -43,10 +46,9 @@ __all__ = [
     "analytic_psd",
     "analytic_rms",
     "rms_relative_standard_error",
+    "psd_comparison",
 ]
 
-# numpy >= 2 renamed trapz to trapezoid; the project allows numpy 1.26
-_trapezoid = getattr(np, "trapezoid", None) or np.trapz
 
 #: Default Welch segment length [s] (frequency resolution 1/8 Hz).
 DEFAULT_SEGMENT_DURATION = 8.0
@@ -313,7 +315,7 @@ def _band_ms(ss: StateSpace, road: Road, f_lo: float, f_hi: float) -> np.ndarray
     P = _psd(ss, road, f)
     positive = f > 0
     fp = f[positive]
-    ms = _trapezoid(P[:, positive] * fp, np.log(fp), axis=1)
+    ms = np.trapezoid(P[:, positive] * fp, np.log(fp), axis=1)
     if not positive.all() and len(fp):
         # the piece [0, first positive frequency], linear
         ms += 0.5 * (P[:, 0] + P[:, positive][:, 0]) * fp[0]
@@ -358,6 +360,59 @@ def rms_relative_standard_error(
     f = _grid(ss)[1:]
     P = _psd(ss, road, f)
     logf = np.log(f)
-    ms = _trapezoid(P * f, logf, axis=1)
-    ms2 = _trapezoid(P * P * f, logf, axis=1)
+    ms = np.trapezoid(P * f, logf, axis=1)
+    ms2 = np.trapezoid(P * P * f, logf, axis=1)
     return {name: float(0.5 * math.sqrt(ms2[i] / duration) / ms[i]) for i, name in enumerate(ss.outputs)}
+
+
+def psd_comparison(
+    responses: Mapping[str, Any],
+    designs: Mapping[str, Design],
+    model: LumpedModel,
+    road: Road,
+    output: str,
+    fs: float,
+    skip: float = 2.0,
+    f_grid=None,
+) -> dict[str, dict]:
+    """Welch estimates of simulated outputs against their analytic PSDs, with confidence bands.
+
+    Parameters
+    ----------
+    responses : mapping of label to :class:`iwmlib.simulate.Response`
+        Simulated responses (``.t`` [s] and ``.outputs[output]``).
+    designs : mapping of label to Design
+        The design behind each response (same labels).
+    model : LumpedModel
+        The vehicle model.
+    road : Road
+        Speed [m/s] and roughness [m^3/cycle] of the simulated road.
+    output : str
+        ``"acceleration"``, ``"tyre_force"`` or ``"gap"``.
+    fs : float
+        Sample rate of the simulation [Hz].
+    skip : float
+        Start-up transient left out of the estimate [s].
+    f_grid : array_like, optional
+        Frequencies of the analytic curve [Hz]; 0.1 Hz to fs/4 by default.
+
+    Returns
+    -------
+    dict
+        ``estimates``: label -> (f [Hz], Welch PSD [unit^2/Hz]); ``analytic``:
+        label -> (f_grid, analytic PSD); ``bands``: label -> (f, lower, upper)
+        95 % band of a Welch estimate about the analytic PSD.
+    """
+    fs = check_positive_finite("fs", fs)
+    if f_grid is None:
+        f_grid = np.logspace(-1, np.log10(fs / 4.0), 500)
+    estimates, analytic, bands = {}, {}, {}
+    for label, design in designs.items():
+        response = responses[label]
+        y = response.outputs[output][response.t >= skip]
+        f, psd = welch_psd(y, fs)
+        estimates[label] = (f, psd)
+        truth = analytic_psd(design, model, road, f)[output]
+        bands[label] = (f, *welch_confidence_band(truth, welch_dof(len(y), fs=fs)))
+        analytic[label] = (f_grid, analytic_psd(design, model, road, f_grid)[output])
+    return {"estimates": estimates, "analytic": analytic, "bands": bands}

@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parent.parent
 @functools.lru_cache(maxsize=None)
 def executed_book() -> tuple[Path, Path, dict]:
     """(book_dir, results_dir, wall times) after running every notebook once, quick profile."""
-    from iwmlib.reproduce import reproduce
+    from iwmlib.book.pipeline import reproduce
 
     base = Path(tempfile.mkdtemp(prefix="iwm-book-test-"))
     atexit.register(shutil.rmtree, base, ignore_errors=True)

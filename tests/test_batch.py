@@ -8,7 +8,7 @@ import pytest
 
 import reference_model as ref
 from iwmlib import Design, Road, absorber, evaluate, quarter_car_model
-from iwmlib.batch import BatchEvaluator, routh_stable
+from iwmlib.indices.batch import BatchEvaluator, routh_stable
 from iwmlib.networks import LAYOUTS
 
 INERTER_LAYOUTS = [name for name in LAYOUTS if name != "I-1"]
@@ -79,7 +79,7 @@ def test_corner_designs_float_solve_matches_exact_solve(seed):
     (with refinement, and the exact fallback for the ill-conditioned) equals
     an exact rational solve of the same system, and stable designs are
     never reported unstable."""
-    from iwmlib.exact import h2_squared_exact, is_hurwitz
+    from iwmlib.indices.rational import h2_squared_exact, is_hurwitz
 
     rng = np.random.default_rng(seed)
     layouts = dict(zip(("strut", "stator_bush", "rotor_bush"), rng.choice(list(LAYOUTS), 3)))
@@ -162,7 +162,7 @@ def test_bad_input(kwargs, values, message):
 
 
 def test_exact_routh_test():
-    from iwmlib.exact import is_hurwitz
+    from iwmlib.indices.rational import is_hurwitz
 
     assert is_hurwitz(np.poly([-1e-9 + 0.03j, -1e-9 - 0.03j, -2.0, -5e4])[::-1].real)
     assert not is_hurwitz([1.0, 0.0, 1.0])  # s^2 + 1

@@ -6,7 +6,9 @@ import shutil
 
 import pytest
 
-from iwmlib import reproduce
+from iwmlib.book import chapters, pipeline
+from iwmlib.book import parameters as nb_parameters
+from iwmlib.book import run as book_run
 from notebook_session import executed_book
 
 pytestmark = pytest.mark.slow
@@ -30,8 +32,8 @@ EXPECTED = {
 def built_book():
     book_dir, _, _ = executed_book()
     shutil.rmtree(book_dir / "_build", ignore_errors=True)
-    reproduce._prepare_book_dir(reproduce.project_root(), book_dir)
-    reproduce.build_book(book_dir, log=lambda *_: None)  # raises if the -W build fails
+    pipeline.prepare_book_dir(chapters.project_root(), book_dir)
+    pipeline.build_book(book_dir, log=lambda *_: None)  # raises if the -W build fails
     return book_dir / "_build" / "html"
 
 
@@ -39,7 +41,7 @@ def test_index_and_every_page_exist(built_book):
     assert (built_book / "index.html").is_file()
     for page in ("book/intro", "book/reproducibility", "book/references"):
         assert (built_book / f"{page}.html").is_file()
-    for ch in reproduce.CHAPTERS:
+    for ch in chapters.CHAPTERS:
         assert (built_book / "book" / "chapters" / f"{ch.stem}.html").is_file(), ch.stem
 
 

@@ -16,7 +16,8 @@ from scipy.optimize import minimize_scalar
 
 import reference_model as ref
 from iwmlib import Design, Road, VehicleParameters, absorber, evaluate, jm_grid, quarter_car_model
-from iwmlib.model import iwm_model, state_space, three_mass_model
+from iwmlib.model import iwm_model, three_mass_model
+from iwmlib.realisation import state_space
 from iwmlib.networks import LAYOUTS, Parallel, Spring, Inerter, symbols
 
 PAPER_EQ7 = {"J1": 1.473, "J3": 928.5, "Jm": 2.265e-6}  # paper, printed to 4 s.f.

@@ -13,13 +13,15 @@ from pathlib import Path
 
 import pytest
 
-from iwmlib import reproduce
+from iwmlib.book import chapters, pipeline
+from iwmlib.book import parameters as nb_parameters
+from iwmlib.book import run as book_run
 from notebook_session import ROOT, errors, executed_book, glued, load
 
 pytestmark = pytest.mark.slow
 
 
-@pytest.mark.parametrize("chapter", reproduce.CHAPTERS, ids=lambda ch: ch.short)
+@pytest.mark.parametrize("chapter", chapters.CHAPTERS, ids=lambda ch: ch.short)
 def test_notebook_executes_with_quick_parameters(chapter):
     book_dir, results, _ = executed_book()
     path = book_dir / "book" / "chapters" / chapter.filename

@@ -8,7 +8,7 @@ import pytest
 import iwmlib
 import iwmlib.optimise as opt
 from iwmlib import Design, Road, VehicleParameters, absorber, evaluate, iwm_model
-from iwmlib.optimise import Bounds, Budget, Problem, design_from_record, optimise, seed_from_record
+from iwmlib.optimise import Bounds, Budget, Problem, design_from_record, optimise, start_point_from_record
 
 SMALL = Budget(population=6, generations=20, local_evaluations=300, local_starts=1)
 
@@ -102,9 +102,9 @@ def test_bad_method_seed_and_start_point():
     with pytest.raises(ValueError, match="budget must be an iwmlib.optimise.Budget"):
         optimise(p, budget={"population": 3})
     with pytest.raises(ValueError, match="not a variable"):
-        optimise(p, seeds=[{"strut.c": 10.0}])
+        optimise(p, start_points=[{"strut.c": 10.0}])
     with pytest.raises(ValueError, match="must be positive"):
-        optimise(p, seeds=[{"stator_bush.c": -1.0}])
+        optimise(p, start_points=[{"stator_bush.c": -1.0}])
 
 
 # --------------------------------------------------------------------------
@@ -232,7 +232,7 @@ def test_record_format():
     assert rec["stator_bush"] == {"layout": "I-1", "c": 1000.0}
     assert rec["Jm_H2"] > rec["Jm"] > 0
     assert design_from_record(rec) == res.design
-    assert seed_from_record(rec, problem) == {
+    assert start_point_from_record(rec, problem) == {
         "strut.c": rec["strut"]["c"],
         "strut.b": rec["strut"]["b"],
         **{f"rotor_bush.{s}": rec["rotor_bush"][s] for s in ("c", "k", "b")},
@@ -247,7 +247,7 @@ def test_start_points_are_used():
     problem = Problem("Jm", {"stator_bush": "I-1", "rotor_bush": "I-1"})
     found = optimise(problem, "fast", SMALL).record
     tiny = Budget(population=2, generations=1, local_evaluations=1)
-    rec = optimise(problem, "fast", tiny, seeds=[seed_from_record(found, problem)]).record
+    rec = optimise(problem, "fast", tiny, start_points=[start_point_from_record(found, problem)]).record
     assert rec["start_points"] == 1 and rec["Jm"] <= found["Jm"]
     assert optimise(problem, "fast", tiny).record["Jm"] > found["Jm"]
 

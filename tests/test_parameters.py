@@ -2,7 +2,8 @@ import math
 
 import pytest
 
-from iwmlib.parameters import TABLE1_PROVENANCE, PARAMETER_DESCRIPTIONS, Road, VehicleParameters
+from iwmlib.parameters import TABLE1_PROVENANCE, PARAMETER_DESCRIPTIONS, VehicleParameters
+from iwmlib.road import Road
 
 
 def test_defaults_are_reconstructed_table1():

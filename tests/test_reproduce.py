@@ -10,7 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from iwmlib import reproduce
+from iwmlib.book import chapters, pipeline
+from iwmlib.book import parameters as nb_parameters
+from iwmlib.book import run as book_run
 from iwmlib.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -25,15 +27,15 @@ def run(capsys, *argv):
 
 def test_chapters_match_notebooks_and_toc():
     stems = sorted(p.stem for p in NOTEBOOKS.glob("*.ipynb"))
-    assert stems == [ch.stem for ch in reproduce.CHAPTERS]
+    assert stems == [ch.stem for ch in chapters.CHAPTERS]
     toc = (ROOT / "_toc.yml").read_text()
-    for ch in reproduce.CHAPTERS:
+    for ch in chapters.CHAPTERS:
         assert f"book/chapters/{ch.stem}" in toc
     for page in ("book/intro", "book/reproducibility", "book/references"):
         assert page in toc and (ROOT / f"{page}.md").is_file()
 
 
-@pytest.mark.parametrize("chapter", reproduce.CHAPTERS, ids=lambda ch: ch.short)
+@pytest.mark.parametrize("chapter", chapters.CHAPTERS, ids=lambda ch: ch.short)
 def test_source_notebooks_are_clean_and_parameterised(chapter):
     nb = json.loads((NOTEBOOKS / chapter.filename).read_text())
     assert nb["metadata"]["kernelspec"]["name"] == "python3"
@@ -41,8 +43,8 @@ def test_source_notebooks_are_clean_and_parameterised(chapter):
     assert all(not c.get("outputs") and c.get("execution_count") is None for c in code), "commit notebooks without outputs"
     tagged = [c for c in code if "parameters" in c.get("metadata", {}).get("tags", [])]
     assert len(tagged) == 1
-    declared = reproduce.declared_parameters(NOTEBOOKS / chapter.filename)
-    for name, default in reproduce.COMMON_PARAMETERS.items():
+    declared = nb_parameters.declared_parameters(NOTEBOOKS / chapter.filename)
+    for name, default in nb_parameters.COMMON_PARAMETERS.items():
         assert declared[name] == default, name
     # the cell after the parameters refuses unknown ones (papermill injects between the two)
     after = code[code.index(tagged[0]) + 1]
@@ -53,11 +55,11 @@ def test_source_notebooks_are_clean_and_parameterised(chapter):
 
 
 def test_resolve_chapters_by_name_number_and_stem():
-    assert [c.short for c in reproduce.resolve_chapters("strut")] == ["strut"]
-    assert [c.short for c in reproduce.resolve_chapters(["04,01", "9"])] == ["model", "strut", "explorer"]
-    assert [c.short for c in reproduce.resolve_chapters("07_sensitivity")] == ["sensitivity"]
+    assert [c.short for c in chapters.resolve_chapters("strut")] == ["strut"]
+    assert [c.short for c in chapters.resolve_chapters(["04,01", "9"])] == ["model", "strut", "explorer"]
+    assert [c.short for c in chapters.resolve_chapters("07_sensitivity")] == ["sensitivity"]
     with pytest.raises(ValueError, match="unknown chapter 'nope'"):
-        reproduce.resolve_chapters("nope")
+        chapters.resolve_chapters("nope")
 
 
 @pytest.mark.parametrize(
@@ -71,16 +73,16 @@ def test_resolve_chapters_by_name_number_and_stem():
     ],
 )
 def test_parse_parameter_reads_yaml(item, expected):
-    assert reproduce.parse_parameter(item) == expected
+    assert nb_parameters.parse_parameter(item) == expected
 
 
 def test_validate_parameters_converts_and_refuses():
-    declared = reproduce.declared_parameters(NOTEBOOKS / "04_strut_optimisation.ipynb")
-    assert reproduce.validate_parameters({"speed_kmh": 90}, declared, "x") == {"speed_kmh": 90.0}
+    declared = nb_parameters.declared_parameters(NOTEBOOKS / "04_strut_optimisation.ipynb")
+    assert nb_parameters.validate_parameters({"speed_kmh": 90}, declared, "x") == {"speed_kmh": 90.0}
     with pytest.raises(ValueError, match="unknown parameter 'spede_kmh'.*speed_kmh"):
-        reproduce.validate_parameters({"spede_kmh": 90}, declared, "x")
+        nb_parameters.validate_parameters({"spede_kmh": 90}, declared, "x")
     with pytest.raises(ValueError, match="expects a float"):
-        reproduce.validate_parameters({"speed_kmh": "fast"}, declared, "x")
+        nb_parameters.validate_parameters({"speed_kmh": "fast"}, declared, "x")
 
 
 @pytest.mark.parametrize(
@@ -104,23 +106,23 @@ def test_check_parameters_reads_the_injected_cell():
     class Shell:
         user_ns = {"In": ["", "import x", 'profile = "quick"\nspeed_kmh = 60.0', "# Parameters\nspeed_kmh = 90\n"]}
 
-    assert reproduce.check_parameters(Shell()) == ["speed_kmh"]
+    assert nb_parameters.check_parameters(Shell()) == ["speed_kmh"]
     Shell.user_ns["In"][-1] = "# Parameters\nspede_kmh = 90\n"
     with pytest.raises(ValueError, match="unknown parameter 'spede_kmh'; this notebook's parameters: profile, speed_kmh"):
-        reproduce.check_parameters(Shell())
+        nb_parameters.check_parameters(Shell())
     Shell.user_ns["In"] = ["", "a = 1"]  # run by hand: nothing injected, nothing to check
-    assert reproduce.check_parameters(Shell()) == []
+    assert nb_parameters.check_parameters(Shell()) == []
 
 
 def test_run_validates_values(tmp_path):
-    r = reproduce.Run(profile="full", speed_kmh=90, params={"m2": 380.0}, results_dir=tmp_path)
+    r = book_run.Run(profile="full", speed_kmh=90, params={"m2": 380.0}, results_dir=tmp_path)
     assert r.road.speed_kmh == pytest.approx(90) and r.vehicle.m2 == 380.0 and not r.is_default
-    assert reproduce.Run(results_dir=tmp_path).is_default
+    assert book_run.Run(results_dir=tmp_path).is_default
     with pytest.raises(ValueError, match="profile must be one of"):
-        reproduce.Run(profile="medium")
+        book_run.Run(profile="medium")
     with pytest.raises(ValueError, match="unknown vehicle parameter 'mass'"):
-        reproduce.Run(params={"mass": 3.0})
-    assert reproduce.Run(results_dir="results").results_dir == ROOT / "results"
+        book_run.Run(params={"mass": 3.0})
+    assert book_run.Run(results_dir="results").results_dir == ROOT / "results"
 
 
 @pytest.mark.skipif(shutil.which("papermill") is None and not Path(sys.executable).with_name("papermill").exists(),

@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-import iwmlib.studies as studies
+import iwmlib.studies.engine as engine
 from iwmlib.cli import main
 from iwmlib.optimise import design_from_record
 from iwmlib.studies import PROFILE_SETTINGS, PROFILES, STUDIES, best, load_study, run_study, summarise
@@ -36,9 +36,11 @@ def test_every_study_writes_its_records(quick):
     results, records = quick
     assert STUDIES == ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity") and PROFILES == ("quick", "full")
     for name in STUDIES:
-        text = (results / f"{name}.json").read_text()
-        loaded = json.loads(text, parse_constant=lambda c: pytest.fail(f"{name}.json has {c}"))
-        assert loaded == load_study(name, results) == records[name]
+        (path,) = (results / name).glob("*.json")
+        stored = json.loads(path.read_text(), parse_constant=lambda c: pytest.fail(f"{path} has {c}"))
+        assert stored["schema"] == "iwm-study-1" and stored["study"] == name and stored["key"] == path.stem
+        loaded = stored["records"]
+        assert loaded == load_study(name, "quick", results_dir=results, layouts=LAYOUTS) == records[name]
         assert all(rec["study"] == name and rec["profile"] == "quick" for rec in loaded)
     assert (results / "cache").is_dir()
 
@@ -92,7 +94,8 @@ def test_all_study_screens_every_combination(quick):
 
 
 def test_stage_selection():
-    from iwmlib.studies import Stage, _selected
+    from iwmlib.studies import Stage
+    from iwmlib.studies.engine import _selected
 
     recs = [{"objective": "J3", "J3": v} for v in (10.0, 9.0, 9.02, 9.5, 9.04, 12.0)]
     budget = QUICK.budget
@@ -129,13 +132,13 @@ def test_cached_study_is_not_recomputed(quick, monkeypatch):
     def fail(*args, **kwargs):
         raise AssertionError("a cached optimisation was recomputed")
 
-    monkeypatch.setattr(studies, "optimise", fail)
+    monkeypatch.setattr(engine, "optimise", fail)
     assert _run("all", results) == records["all"]  # also re-reads bushes and strut
 
 
 def test_interrupted_study_resumes(quick, tmp_path, monkeypatch):
     _, records = quick
-    real = studies.optimise
+    real = engine.optimise
     calls = []
 
     def interrupted(*args, **kwargs):
@@ -144,18 +147,18 @@ def test_interrupted_study_resumes(quick, tmp_path, monkeypatch):
         calls.append(1)
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(studies, "optimise", interrupted)
+    monkeypatch.setattr(engine, "optimise", interrupted)
     with pytest.raises(KeyboardInterrupt):
         _run("strut", tmp_path)
     assert len(list((tmp_path / "cache").glob("*.json"))) == 3
-    assert not (tmp_path / "strut.json").exists()
+    assert not (tmp_path / "strut").exists()
 
     def counted(*args, **kwargs):
         calls.append(1)
         return real(*args, **kwargs)
 
     calls.clear()
-    monkeypatch.setattr(studies, "optimise", counted)
+    monkeypatch.setattr(engine, "optimise", counted)
     resumed = _run("strut", tmp_path)
     assert len(calls) == len(resumed) - 3
     assert _strip(resumed) == _strip(records["strut"])
@@ -195,9 +198,9 @@ def test_bad_study_inputs(tmp_path, name, kwargs, message):
 
 def test_load_study_errors(tmp_path):
     with pytest.raises(ValueError, match="unknown study"):
-        load_study("everything", tmp_path)
-    with pytest.raises(FileNotFoundError, match="no results for study 'strut'"):
-        load_study("strut", tmp_path)
+        load_study("everything", results_dir=tmp_path)
+    with pytest.raises(FileNotFoundError, match="no stored run of study 'strut' with these inputs"):
+        load_study("strut", results_dir=tmp_path)
 
 
 def test_best(quick):
@@ -227,7 +230,7 @@ def test_cli_optimise(tmp_path, capsys):
     code = main(["optimise", "strut", "--results-dir", str(tmp_path), "--no-progress", "--jobs", "1"])
     out, err = capsys.readouterr()
     assert code == 0, err
-    assert "best strut, J1" in out and "damper strut, J3" in out and (tmp_path / "strut.json").exists()
+    assert "best strut, J1" in out and "damper strut, J3" in out and len(list((tmp_path / "strut").glob("*.json"))) == 1
 
 
 @pytest.mark.parametrize(

@@ -5,7 +5,7 @@ state-space/Lyapunov path of :mod:`iwmlib.indices`:
 
 1. Each output is a rational function N(s)/D(s) of the road velocity. The
    vehicle part of N and D is precomputed once, exactly
-   (:func:`iwmlib.exact.multilinear_transfer_polynomials`); each design's
+   (:func:`iwmlib.indices.rational.multilinear_transfer_polynomials`); each design's
    networks enter through their admittance polynomials, so building N and D
    for a batch is a handful of vectorised polynomial products.
 2. H2 norms: ||N/D||_2^2 = x_{n-1}/d_n where X solves the linear
@@ -35,12 +35,14 @@ from typing import Mapping
 
 import numpy as np
 
-from . import polynomials as poly
-from .exact import h2_squared_exact, is_hurwitz, multilinear_transfer_polynomials
-from .indices import jm_grid, jm_step, state_space_indices
-from .model import SLOTS, Design, LumpedModel, iwm_model
-from .networks import LAYOUTS, Absorber, Network, rational, symbols
-from .parameters import Road
+from .. import polynomials as poly
+from ..model import Design, LumpedModel, iwm_model
+from ..networks import LAYOUTS, Absorber, Network, rational, symbols
+from ..quantities import SLOTS
+from ..road import Road
+from .definitions import jm_grid, jm_step
+from .rational import h2_squared_exact, is_hurwitz, multilinear_transfer_polynomials
+from .statespace import state_space_indices
 
 __all__ = ["BatchIndices", "BatchEvaluator", "h2_squared", "routh_stable"]
 
@@ -116,7 +118,7 @@ def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
     ndarray, shape (N, p)
         NaN where the refined float solve has not converged to ~1e-11
         (an ill-conditioned system: a nearly undamped mode); the caller
-        then uses :func:`iwmlib.exact.h2_squared_exact`.
+        then uses :func:`iwmlib.indices.rational.h2_squared_exact`.
     """
     N, n1 = den.shape
     n = n1 - 1

@@ -17,6 +17,10 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, Iterable, Mapping, Sequence
 
+from ..parameters import PARAMETER_DESCRIPTIONS, TABLE1_PROVENANCE, VehicleParameters
+from ..quantities import ELEMENT_UNITS, INDICES, SLOT_SYMBOLS
+from ..studies.records import optimised_slots
+
 __all__ = [
     "Table",
     "Row",
@@ -27,11 +31,11 @@ __all__ = [
     "html_math",
     "sci",
     "percent",
+    "parameter_rows",
+    "UNSPRUNG_STATED",
     "absorber_text",
     "design_text",
-    "record_slots",
     "results_table",
-    "records_table",
 ]
 
 #: Text and colour of each provenance tag.
@@ -293,46 +297,21 @@ def comparison_table(rows: Iterable[Row], caption: str = "", note: str = "") -> 
     return Table(["quantity", "paper", "this project", "difference", "source"], out, caption, note, "lrrrl")
 
 
-def records_table(
-    records: Sequence[Mapping],
-    columns: Sequence[tuple[str, str, Any]],
-    caption: str = "",
-    note: str = "",
-) -> Table:
-    """Table of study records: ``columns`` is (header, alignment, function of a record)."""
-    rows = [[fn(rec) for _, _, fn in columns] for rec in records]
-    return Table([h for h, _, _ in columns], rows, caption, note, "".join(a for _, a, _ in columns))
-
-
-# --------------------------------------------------------------------------
-# study records
-
-_SLOT_SYMBOL = {"strut": "H", "stator_bush": "G", "rotor_bush": "Y"}
-_ELEMENT_UNITS = {"k": "N/m", "c": "N s/m", "b": "kg"}
-
-
 def absorber_text(absorber: Mapping, slot: str | None = None) -> str:
     """``H: III-3, k = 3.14×10⁷ N/m, c = 2869 N s/m, b = 8.85 kg`` (HTML) of a record's absorber."""
     layout = absorber.get("layout", "I-1")
     parts = [
         f'<span style="white-space:nowrap"><i>{sym}</i> = {fmt(absorber[sym])} {unit}</span>'
-        for sym, unit in _ELEMENT_UNITS.items()
+        for sym, unit in ELEMENT_UNITS.items()
         if sym in absorber
     ]
-    head = f'<span style="white-space:nowrap"><b>{_SLOT_SYMBOL[slot]}</b>: {layout}</span>' if slot else layout
+    head = f'<span style="white-space:nowrap"><b>{SLOT_SYMBOLS[slot]}</b>: {layout}</span>' if slot else layout
     return head + (" " + ", ".join(parts) if parts else "")
-
-
-def record_slots(record: Mapping) -> list[str]:
-    """Locations whose absorber a record optimised (from its ``variables``)."""
-    variables = record.get("variables") or []
-    slots = [s for s in _SLOT_SYMBOL if any(v.startswith(s + ".") for v in variables)]
-    return slots or [s for s in _SLOT_SYMBOL if (record.get(s) or {}).get("layout", "I-1") != "I-1"]
 
 
 def design_text(record: Mapping, slots: Sequence[str] | None = None) -> str:
     """The optimised absorbers of a record, one per line (HTML)."""
-    slots = list(slots) if slots is not None else record_slots(record)
+    slots = list(slots) if slots is not None else optimised_slots(record)
     return "<br>".join(absorber_text(record[s], s) for s in slots) or "default dampers"
 
 
@@ -389,7 +368,7 @@ def results_table(
             design_text(rec, slots),
             fmt(rec["J1"]),
             fmt(rec["J3"]),
-            fmt(rec["Jm"] * 1e6),
+            fmt(INDICES["Jm"].display(rec["Jm"])),
             f"${objective[0]}_{{{objective[1:]}}}$: {percent(change)}" if objective else "–",
             ", ".join(f"${a[0]}_{{{a[1:]}}}$" for a in rec.get("active_constraints") or []) or "none",
         ]
@@ -403,3 +382,50 @@ def results_table(
                 row[0] = "Jm limit removed<br>" + row[0]
         rows.append(row)
     return Table(header, rows, caption, note, align)
+
+
+#: The paper's stated total unsprung mass (Sec. 2.2; an input, not a result) [kg].
+UNSPRUNG_STATED = 130.0
+
+
+def parameter_rows(vehicle: VehicleParameters, overridden: Iterable[str] = ()) -> list[Row]:
+    """Rows of Table 1: each parameter (stiffnesses in kN/m) with the paper's value where it is stated.
+
+    Parameters
+    ----------
+    vehicle : VehicleParameters
+        The parameters of this run [kg, N/m].
+    overridden : iterable of str
+        Names overridden in this run (tagged "computed").
+    """
+    defaults = VehicleParameters()
+    overridden = set(overridden)
+    rows = []
+    for name, value in vehicle.as_dict().items():
+        description, unit = PARAMETER_DESCRIPTIONS[name]
+        provenance = TABLE1_PROVENANCE[name]
+        paper_value = getattr(defaults, name) if provenance == "stated" else None
+        scale, shown_unit = (1e-3, "kN/m") if unit == "N/m" else (1.0, unit)
+        rows.append(
+            Row(
+                f"${name[0]}_{{{name[1:]}}}$ {description}",
+                None if paper_value is None else paper_value * scale,
+                value * scale,
+                shown_unit,
+                source=provenance if name not in overridden else "computed",
+                project_shown=f"{value * scale:g}",
+                paper_shown="lost" if paper_value is None else f"{paper_value * scale:g}",
+            )
+        )
+    rows.append(
+        Row(
+            "total unsprung mass $m_1+m_{31}+m_{32}+m_{33}$",
+            UNSPRUNG_STATED,
+            vehicle.unsprung_mass,
+            "kg",
+            source="computed",
+            paper_shown=f"{UNSPRUNG_STATED:g}",
+            project_shown=f"{vehicle.unsprung_mass:g}",
+        )
+    )
+    return rows

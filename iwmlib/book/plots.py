@@ -23,8 +23,10 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from .model import SLOT_SYMBOLS, Design, LumpedModel, state_space
-from .networks import LAYOUT_DESCRIPTIONS, LAYOUTS, Damper, Inerter, Network, Parallel, Series, Spring
+from ..model import Design, LumpedModel
+from ..quantities import INDICES, OUTPUTS, SLOT_SYMBOLS
+from ..realisation import state_space
+from ..networks import LAYOUT_DESCRIPTIONS, LAYOUTS, Damper, Inerter, Network, Parallel, Series, Spring
 
 __all__ = [
     "use_book_style",
@@ -551,12 +553,6 @@ def design_label(record_or_design) -> str:
 # --------------------------------------------------------------------------
 # time histories and PSDs (Figure 4 and the road-simulation chapter)
 
-#: Axis label, scale factor and unit of each simulated output.
-OUTPUT_UNITS: dict[str, tuple[str, float, str]] = {
-    "acceleration": ("body acceleration", 1.0, "m/s²"),
-    "tyre_force": ("dynamic tyre load", 1.0, "N"),
-    "gap": ("gap deformation", 1e6, "µm"),
-}
 
 
 def plot_response_comparison(
@@ -596,7 +592,7 @@ def plot_response_comparison(
     """
     import matplotlib.pyplot as plt
 
-    name, factor, unit = OUTPUT_UNITS[output]
+    name, factor, unit = OUTPUTS[output].label, OUTPUTS[output].scale, OUTPUTS[output].display_unit
     fig = plt.figure(figsize=figsize or (10.0, 7.2))
     grid = fig.add_gridspec(2, 2 if show_road else 1, height_ratios=(1.0, 1.25))
     axes = [fig.add_subplot(grid[0, :]), fig.add_subplot(grid[1, 0])]
@@ -733,3 +729,51 @@ def plot_sensitivity(record: Mapping, ax=None, *, unit_scale: float = 1.0, unit:
     ax.plot([0], [0], "x", color="red", ms=10, mew=2.5, label="optimum")
     ax.set_title(title)
     return ax
+
+
+def model_figure(model: LumpedModel, figsize=(5.0, 5.6)):
+    """A figure with the schematic of one model (:func:`draw_model`)."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=figsize)
+    draw_model(model, ax)
+    return fig
+
+
+def models_figure(models: Mapping[str, LumpedModel], figsize=(11.5, 5.2)):
+    """Schematics of several models side by side, titled by the keys of ``models``."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(models), figsize=figsize)
+    for ax, (title, model) in zip(np.atleast_1d(axes), models.items()):
+        draw_model(model, ax, title=title, fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def sensitivity_panels(records: Mapping[str, Mapping], cases: Sequence[str], letters: str = "ab"):
+    """Figures 6 and 7: :func:`plot_sensitivity` of each case of the sensitivity study, side by side.
+
+    Parameters
+    ----------
+    records : mapping of case to record
+        Records of the ``sensitivity`` study by their ``case``.
+    cases : sequence of str
+        The cases to draw (e.g. ``["strut-J1", "strut-J3"]``).
+    letters : str
+        Panel letters.
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(cases), figsize=(4.6 * len(cases), 3.9))
+    for ax, case, letter in zip(np.atleast_1d(axes), cases, letters):
+        rec = records[case]
+        quantity = INDICES[rec["index"]]
+        slot = rec["slot"]
+        varied = " and ".join(
+            name for name, key in (("damping", "damping_factors"), ("inertance", "inertance_factors")) if len(rec[key]) > 1
+        )
+        title = f"({letter}) ${quantity.tex}$: {varied} of ${SLOT_SYMBOLS[slot]}$ ({rec[slot]['layout']})"
+        plot_sensitivity(rec, ax, unit_scale=quantity.scale, unit=quantity.display_unit, title=title)
+    fig.tight_layout()
+    return fig

@@ -22,7 +22,7 @@ from itertools import combinations
 
 import numpy as np
 
-from .model import LumpedModel
+from ..model import LumpedModel
 
 __all__ = ["Poly", "multilinear_transfer_polynomials", "is_hurwitz", "h2_squared_exact"]
 
@@ -227,7 +227,7 @@ def is_hurwitz(coefficients) -> bool:
 def h2_squared_exact(numerators, denominator) -> list[float]:
     """(1/2 pi) int |N/D|^2 dw for several numerators, in rational arithmetic.
 
-    The same spectral split as :func:`iwmlib.batch.h2_squared`,
+    The same spectral split as :func:`iwmlib.indices.batch.h2_squared`,
     N(s)N(-s) = D(s)X(-s) + D(-s)X(s), ||N/D||^2 = x_{n-1}/d_n, solved by
     exact Gaussian elimination on the rationals the float coefficients
     represent. A few milliseconds for degree 16: used for the rare designs

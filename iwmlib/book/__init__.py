@@ -1,0 +1,12 @@
+"""The book: chapter registry, notebook parameters, the per-chapter :class:`Run`, tables, figures,
+the interactive explorer, and the papermill + Jupyter Book pipeline (``iwm reproduce``).
+
+Modules, lowest first: :mod:`~iwmlib.book.tables`, :mod:`~iwmlib.book.plots`,
+:mod:`~iwmlib.book.chapters`, :mod:`~iwmlib.book.parameters`, :mod:`~iwmlib.book.run`,
+:mod:`~iwmlib.book.explorer`, :mod:`~iwmlib.book.pipeline`.
+"""
+
+from .chapters import CHAPTERS, Chapter, project_root, resolve_chapters
+from .run import Run, glue, setup
+
+__all__ = ["CHAPTERS", "Chapter", "Run", "glue", "project_root", "resolve_chapters", "setup"]

@@ -1,0 +1,259 @@
+"""Run the book's notebooks with papermill and build the book: ``iwm reproduce``.
+
+The chapters of the book are the notebooks in ``notebooks/``, one per section
+of the paper. :func:`reproduce` executes them with papermill, in dependency
+order (the study results they compute are cached in the results directory,
+so a later chapter reuses what an earlier one computed), writes the executed
+notebooks to ``book/chapters/`` where the book reads them (each only if it
+ran without error), and builds the book with Jupyter Book (with execution
+off: papermill already ran them).
+
+A parameter that the selected notebooks do not declare is an error (one
+line naming the declared parameters): papermill itself only warns.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+from .chapters import CHAPTERS, Chapter, project_root, resolve_chapters
+from .parameters import declared_parameters, validate_parameters
+from .run import PROFILES
+
+__all__ = ["BookBuildFailed", "ChapterFailed", "InputError", "execute_chapter", "build_book", "prepare_book_dir", "reproduce"]
+
+
+_BOOK_FILES = ("_config.yml", "_toc.yml")
+
+
+def prepare_book_dir(root: Path, book_dir: Path) -> None:
+    """Copy the book's sources (config, toc, Markdown pages) into ``book_dir``."""
+    if book_dir == root:
+        return
+    book_dir.mkdir(parents=True, exist_ok=True)
+    for name in _BOOK_FILES:
+        shutil.copy2(root / name, book_dir / name)
+    src = root / "book"
+    for path in src.rglob("*"):
+        rel = path.relative_to(src)
+        if rel.parts[0] == "chapters" or any(part.startswith(".") for part in rel.parts):
+            continue
+        target = book_dir / "book" / rel
+        if path.is_dir():
+            target.mkdir(parents=True, exist_ok=True)
+        else:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(path, target)
+
+
+class ChapterFailed(RuntimeError):
+    """A notebook failed; the previous chapter was kept."""
+
+
+class BookBuildFailed(RuntimeError):
+    """``jupyter-book build`` failed."""
+
+
+class InputError(ValueError):
+    """Bad input to :func:`reproduce` (unknown chapter or parameter, a value of the wrong kind)."""
+
+
+def execute_chapter(
+    chapter: Chapter,
+    output: Path,
+    parameters: Mapping[str, Any],
+    *,
+    root: Path,
+    timeout: float | None,
+    log=print,
+) -> float:
+    """Execute one notebook with papermill (kernel ``python3``, cwd = project root) into ``output``.
+
+    The executed notebook replaces ``output`` only if every cell ran: it is
+    written to a temporary file beside it and moved into place on success.
+    A failed run leaves the previous chapter as it was and keeps the failed
+    notebook in ``<chapters>/.failed/`` (outside the book's build) for
+    inspection.
+
+    Returns the wall time [s].
+
+    Raises
+    ------
+    ChapterFailed
+        If a cell raised; the message names the error and the kept notebook.
+    """
+    import logging
+
+    import papermill
+
+    # papermill's parameter inspection cannot parse string defaults such as
+    # "I-1:c=5000" and logs a warning per line; the check here is stricter anyway
+    logging.getLogger("papermill.translators").setLevel(logging.ERROR)
+    source = root / "notebooks" / chapter.filename
+    output.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{chapter.stem}.", suffix=".ipynb", dir=output.parent)
+    os.close(fd)
+    tmp = Path(tmp_name)
+    start = time.perf_counter()
+    shown = ", ".join(f"{k}={v!r}" for k, v in parameters.items())
+    log(f"[iwm reproduce] {chapter.stem}: running ({shown or 'defaults'})")
+    try:
+        papermill.execute_notebook(
+            str(source),
+            str(tmp),
+            parameters=dict(parameters),
+            kernel_name="python3",
+            cwd=str(root),
+            progress_bar=False,
+            log_output=False,
+            execution_timeout=timeout,
+            report_mode=False,
+        )
+    except papermill.PapermillExecutionError as exc:
+        failed = output.parent / ".failed" / chapter.filename
+        failed.parent.mkdir(parents=True, exist_ok=True)
+        os.replace(tmp, failed)
+        kept = "the previous chapter was kept" if output.exists() else "no chapter was written"
+        raise ChapterFailed(
+            f"{chapter.stem} failed: {exc.ename}: {exc.evalue}; {kept}; failed notebook: {_shown_path(failed, root)}"
+        ) from None
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    os.chmod(tmp, 0o644)
+    os.replace(tmp, output)
+    elapsed = time.perf_counter() - start
+    log(f"[iwm reproduce] {chapter.stem}: done in {elapsed:.1f} s")
+    return elapsed
+
+
+def _shown_path(path: Path, root: Path) -> str:
+    """``path`` relative to the project root where it is inside it, else as it is."""
+    try:
+        return str(Path(path).resolve().relative_to(root))
+    except ValueError:
+        return str(path)
+
+
+def _notebook_results_dir(results: Path, root: Path) -> str:
+    """The results directory as a notebook parameter: relative to the project root, never absolute."""
+    return os.path.relpath(results, root)
+
+
+def build_book(book_dir: Path, log=print) -> None:
+    """``jupyter-book build -W -n --keep-going`` in ``book_dir`` (no execution)."""
+    exe = Path(sys.executable).with_name("jupyter-book")
+    command = [str(exe) if exe.exists() else (shutil.which("jupyter-book") or "jupyter-book")]
+    command += ["build", "-W", "-n", "--keep-going", str(book_dir)]
+    log(f"[iwm reproduce] building the book: {' '.join(command)}")
+    proc = subprocess.run(command, cwd=str(book_dir), capture_output=True, text=True)
+    if proc.returncode != 0:
+        sys.stderr.write(proc.stdout[-6000:])
+        sys.stderr.write(proc.stderr[-6000:])
+        raise BookBuildFailed(f"jupyter-book build failed (exit status {proc.returncode}); see the messages above")
+    log(f"[iwm reproduce] book built: {book_dir / '_build' / 'html' / 'index.html'}")
+
+
+def _plan(profile, only, parameters, results_dir, book_dir, root):
+    """Check the inputs of :func:`reproduce`: (root, book_dir, results, selected chapters, parameters per chapter)."""
+    if profile not in PROFILES:
+        raise ValueError(f"profile must be one of {', '.join(PROFILES)}, got {profile!r}")
+    for name, value in (("results_dir", results_dir), ("book_dir", book_dir)):
+        if value is not None and Path(value).exists() and not Path(value).is_dir():
+            raise NotADirectoryError(f"{name} {value} is not a directory")
+    root = Path(root).resolve() if root else project_root()
+    book_dir = Path(book_dir).resolve() if book_dir else root
+    results = Path(results_dir).expanduser().resolve() if results_dir else root / "results"
+    selected = resolve_chapters(only)
+    parameters = dict(parameters or {})
+    for reserved in ("profile", "results_dir"):
+        if reserved in parameters:
+            raise ValueError(f"set {reserved} with --{reserved.replace('_', '-')}, not as a parameter")
+    declared = {ch.stem: declared_parameters(root / "notebooks" / ch.filename) for ch in CHAPTERS}
+    union: list[str] = []
+    for ch in selected:
+        union += [name for name in declared[ch.stem] if name not in union]
+    for key in parameters:
+        if not any(key in declared[ch.stem] for ch in selected):
+            where = selected[0].stem if len(selected) == 1 else "the selected notebooks"
+            raise ValueError(f"unknown parameter {key!r} for {where}; parameters: {', '.join(union)}")
+    per_chapter = {}
+    for ch in selected:
+        mine = {k: v for k, v in parameters.items() if k in declared[ch.stem]}
+        per_chapter[ch.stem] = validate_parameters(mine, declared[ch.stem], ch.stem)
+    return root, book_dir, results, selected, per_chapter
+
+
+def reproduce(
+    profile: str = "full",
+    only: str | Sequence[str] | None = None,
+    parameters: Mapping[str, Any] | None = None,
+    *,
+    build: bool = True,
+    results_dir: str | os.PathLike | None = None,
+    book_dir: str | os.PathLike | None = None,
+    root: str | os.PathLike | None = None,
+    timeout: float | None = None,
+    log=print,
+) -> dict[str, float]:
+    """Execute the chapters with papermill and build the book.
+
+    Parameters
+    ----------
+    profile : {"quick", "full"}
+        Optimisation profile passed to every notebook.
+    only : str or list of str, optional
+        Chapters to (re)run (short names, numbers or stems). Chapters not
+        selected are run with default parameters only if their executed
+        notebook is missing and the book is to be built.
+    parameters : mapping, optional
+        Parameters for the notebooks. Each must be declared by at least one
+        selected notebook; it is passed to those that declare it.
+    build : bool
+        Build the book afterwards.
+    results_dir : path, optional
+        Study cache (default ``results/`` in the project).
+    book_dir : path, optional
+        Build the book here instead of in the project root (the book's
+        sources are copied there first); executed notebooks go to
+        ``book_dir/book/chapters``.
+    root : path, optional
+        Project root (default: found from the current directory).
+    timeout : float, optional
+        Per-cell execution timeout [s] (default: 600 s for quick, none for full).
+
+    Returns
+    -------
+    dict
+        Wall time [s] per executed chapter stem.
+    """
+    try:
+        root, book_dir, results, selected, per_chapter = _plan(profile, only, parameters, results_dir, book_dir, root)
+    except ValueError as exc:
+        raise InputError(exc.args[0] if exc.args else str(exc)) from None
+    if timeout is None:
+        timeout = 600.0 if profile == "quick" else None
+    chapters_dir = book_dir / "book" / "chapters"
+    prepare_book_dir(root, book_dir)
+    # chapters needed for the book but never executed: run them with defaults
+    todo = list(selected)
+    if build:
+        missing = [ch for ch in CHAPTERS if ch not in selected and not (chapters_dir / ch.filename).exists()]
+        if missing:
+            log(f"[iwm reproduce] also running (no executed copy yet): {', '.join(ch.short for ch in missing)}")
+        todo = [ch for ch in CHAPTERS if ch in selected or ch in missing]
+    times = {}
+    location = {} if results == root / "results" else {"results_dir": _notebook_results_dir(results, root)}
+    for ch in todo:
+        params = {"profile": profile, **location, **per_chapter.get(ch.stem, {})}
+        times[ch.stem] = execute_chapter(ch, chapters_dir / ch.filename, params, root=root, timeout=timeout, log=log)
+    if build:
+        build_book(book_dir, log=log)
+    return times

@@ -1,0 +1,246 @@
+"""What a chapter notebook uses: its validated parameters (:class:`Run`), set up in one call.
+
+Every chapter starts with::
+
+    from iwmlib.book import setup
+    run = setup(globals())
+
+which refuses parameters the notebook does not declare, validates the
+common ones (profile, speed, roughness, vehicle overrides, optimiser method
+and seed, results directory), sets the book's figure style and returns the
+:class:`Run`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+from .. import studies
+from .._validation import check_seed
+from ..model import LumpedModel, iwm_model
+from ..networks import LAYOUTS
+from ..paper import PAPER_RESULTS
+from ..parameters import VehicleParameters
+from ..quantities import DEFAULT_KAPPA, DEFAULT_SPEED_KMH
+from ..road import Road
+from .chapters import project_root
+from .parameters import COMMON_PARAMETERS, check_parameters
+from .plots import use_book_style
+from .tables import Table
+
+__all__ = ["PROFILES", "Run", "setup", "resolve_results_dir", "glue"]
+
+#: Optimisation profiles a notebook accepts.
+PROFILES = studies.PROFILES
+
+
+@dataclass
+class Run:
+    """The validated common parameters of one notebook run.
+
+    Build it with :meth:`from_namespace` in the cell after the parameters
+    cell (it calls :func:`check_parameters` first).
+
+    Attributes
+    ----------
+    profile : str
+        ``"quick"`` or ``"full"`` (optimisation budgets of the studies).
+    speed_kmh : float
+        Vehicle speed [km/h].
+    kappa : float
+        Road roughness [m^3/cycle].
+    params : dict
+        Overrides of :class:`~iwmlib.parameters.VehicleParameters` fields.
+    method : str
+        Optimiser method (see :mod:`iwmlib.optimise`).
+    seed : int
+        Seed of the optimiser and of random roads.
+    results_dir : Path
+        Where study results are cached.
+    """
+
+    profile: str = "quick"
+    speed_kmh: float = DEFAULT_SPEED_KMH
+    kappa: float = DEFAULT_KAPPA
+    params: dict = field(default_factory=dict)
+    method: str = "fast"
+    seed: int = 0
+    results_dir: Path = Path("results")
+    extra: dict = field(default_factory=dict)
+    layouts: tuple | None = None
+
+    def __post_init__(self) -> None:
+        if self.profile not in PROFILES:
+            raise ValueError(f"profile must be one of {', '.join(PROFILES)}, got {self.profile!r}")
+        if not isinstance(self.params, Mapping):
+            raise ValueError(f"params must be a dict of vehicle parameter overrides, got {self.params!r}")
+        self.seed = check_seed(self.seed)
+        if not isinstance(self.method, str):
+            raise ValueError(f"method must be a string, got {self.method!r}")
+        self.params = dict(self.params)
+        self.vehicle = VehicleParameters().with_overrides(self.params)
+        self.road = Road.from_kmh(self.speed_kmh, self.kappa)
+        self.results_dir = resolve_results_dir(self.results_dir)
+
+    @classmethod
+    def from_namespace(cls, namespace: Mapping[str, Any], check: bool = True) -> "Run":
+        """Read the common parameters from a notebook's globals (after checking them)."""
+        if check:
+            check_parameters()
+        values = {name: namespace.get(name, default) for name, default in COMMON_PARAMETERS.items()}
+        if isinstance(values["speed_kmh"], bool) or not isinstance(values["speed_kmh"], (int, float)):
+            raise ValueError(f"speed_kmh must be a number [km/h], got {values['speed_kmh']!r}")
+        if isinstance(values["kappa"], bool) or not isinstance(values["kappa"], (int, float)):
+            raise ValueError(f"kappa must be a number [m^3/cycle], got {values['kappa']!r}")
+        return cls(**values)
+
+    def with_kappa(self, kappa: float) -> "Run":
+        """This run on a road of roughness ``kappa`` [m^3/cycle] (e.g. an ISO 8608 class)."""
+        return dataclasses.replace(self, kappa=kappa, params=dict(self.params), extra=dict(self.extra))
+
+    @property
+    def model(self) -> LumpedModel:
+        """The five-mass IWM model with the (overridden) vehicle parameters."""
+        return iwm_model(self.vehicle)
+
+    @property
+    def is_default(self) -> bool:
+        """True if vehicle, speed and roughness are the paper's (so the paper's values apply)."""
+        return (
+            self.vehicle == VehicleParameters()
+            and math.isclose(self.speed_kmh, DEFAULT_SPEED_KMH)
+            and math.isclose(self.kappa, DEFAULT_KAPPA)
+        )
+
+    def paper(self, name: str, key: str = "change_percent"):
+        """A number the paper reports (:data:`iwmlib.paper.PAPER_RESULTS`), or None.
+
+        None also when this run's vehicle, speed or roughness differ from the
+        paper's: then the paper's numbers do not apply.
+        """
+        if not self.is_default:
+            return None
+        try:
+            entry = PAPER_RESULTS[name]
+        except KeyError:
+            raise ValueError(f"unknown paper result {name!r}") from None
+        return entry.get(key)
+
+    def paper_text(self, name: str, key: str = "change_percent", unit_scale: float = 1.0, unit: str = "%") -> str:
+        """:meth:`paper` as text for the prose (``−82.5 %``), or a phrase if it does not apply."""
+        value = self.paper(name, key)
+        if value is None:
+            return "not comparable with this run" if not self.is_default else "not reported"
+        value *= unit_scale
+        text = f"{value:+.3g}" if unit == "%" else f"{value:.4g}"
+        return f"{text} {unit}".replace("-", "−")
+
+    @property
+    def paper_note(self) -> str:
+        """A sentence for table notes saying whether the paper's values apply to this run."""
+        if not self.is_default:
+            return "This run's vehicle, speed or roughness differ from the paper's, so the paper's values are not shown."
+        if self.profile == "quick":
+            return ("Quick profile: small optimisation budgets and a subset of the layouts, so the results are rougher "
+                    "than the full profile's and may miss the paper's optimum.")
+        return "Paper values as reported in its text (its tables are lost)."
+
+    def study(self, name: str, **kwargs):
+        """Run (or load from the cache) a study of :mod:`iwmlib.studies` with these parameters."""
+        options = dict(
+            profile=self.profile,
+            params=self.vehicle,
+            road=self.road,
+            method=self.method,
+            seed=self.seed,
+            results_dir=self.results_dir,
+            progress=False,
+        )
+        options.update(kwargs)
+        options.setdefault("layouts", self.layouts)
+        layouts = options["layouts"] or studies.PROFILE_SETTINGS[self.profile].layouts
+        self.extra.setdefault("layouts tried", ", ".join(layouts))
+        return studies.run_study(name, **options)
+
+    def summary(self):
+        """A :class:`~iwmlib.book.tables.Table` of the parameters of this run."""
+        rows = [
+            ["optimisation profile", self.profile],
+            ["vehicle speed V [km/h]", f"{self.speed_kmh:g}"],
+            ["road roughness κ [m³/cycle]", f"{self.kappa:g}"],
+            ["vehicle parameter overrides", ", ".join(f"{k} = {v:g}" for k, v in self.params.items()) or "none (Table 1)"],
+            ["optimiser method, seed", f"{self.method}, {self.seed}"],
+        ]
+        for key, value in self.extra.items():
+            rows.append([key, str(value)])
+        return Table(["parameter of this run", "value"], rows, align="ll")
+
+
+def resolve_results_dir(path: str | os.PathLike) -> Path:
+    """An absolute results directory: relative paths are taken from the project root.
+
+    Outside the project (e.g. a copy of a notebook elsewhere) a relative path
+    is taken from the current directory.
+    """
+    path = Path(path).expanduser()
+    if path.is_absolute():
+        return path
+    try:
+        return project_root() / path
+    except ValueError:
+        return Path.cwd() / path
+
+
+def glue(name: str, value: Any, display: bool = False) -> None:
+    """``myst_nb.glue`` with numpy scalars turned into Python numbers.
+
+    (The book's ``{glue:text}`` role reads the plain-text form back as a
+    Python literal, which ``np.float64(1.5)`` is not.)
+    """
+    from myst_nb import glue as _glue
+
+    if isinstance(value, np.generic):
+        value = value.item()
+    _glue(name, value, display=display)
+    if type(value).__name__ == "Figure" and hasattr(value, "savefig"):  # a glued figure is not shown twice
+        import matplotlib.pyplot as plt
+
+        plt.close(value)
+
+
+def setup(namespace: Mapping[str, Any], check: bool = True, **extra: Any) -> Run:
+    """The one setup call of a chapter: check its parameters, set the figure style, return the :class:`Run`.
+
+    Also validates a chapter's ``layouts`` parameter (if it declares one:
+    layout names; empty for the profile's set), which :meth:`Run.study`
+    then uses, and glues ``profile_note`` (:attr:`Run.paper_note`).
+
+    Parameters
+    ----------
+    namespace : mapping
+        The notebook's globals (after its parameters cell).
+    check : bool
+        Refuse parameters injected by papermill that the notebook does not declare.
+    **extra
+        Chapter-specific settings shown in the run's summary table.
+    """
+    run = Run.from_namespace(namespace, check=check)
+    if "layouts" in namespace:
+        layouts = namespace["layouts"]
+        if not isinstance(layouts, (list, tuple)) or not all(isinstance(name, str) for name in layouts):
+            raise ValueError(f"layouts must be a list of layout names, got {layouts!r}")
+        unknown = [name for name in layouts if name not in LAYOUTS]
+        if unknown:
+            raise ValueError(f"unknown layout {unknown[0]!r}; known: {', '.join(LAYOUTS)}")
+        run.layouts = tuple(layouts) or None
+    run.extra.update(extra)
+    use_book_style()
+    glue("profile_note", run.paper_note)
+    return run

@@ -1,0 +1,69 @@
+"""Indices of one design: :func:`evaluate`, the entry point of :mod:`iwmlib.indices`."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..model import Design, LumpedModel, iwm_model
+from ..road import Road
+from .batch import BatchEvaluator
+from .definitions import Indices
+from .statespace import state_space_indices
+
+__all__ = ["evaluate", "default_indices"]
+
+
+def evaluate(
+    design: Design | None = None,
+    model: LumpedModel | None = None,
+    road: Road | None = None,
+    jm_omega: np.ndarray | None = None,
+    method: str = "polynomial",
+) -> Indices:
+    """Exact indices of one design.
+
+    Parameters
+    ----------
+    design : Design, optional
+        Absorbers; the paper's benchmark by default.
+    model : LumpedModel, optional
+        Vehicle model; the five-mass IWM model with the reconstructed
+        Table 1 by default.
+    road : Road, optional
+        Speed [m/s] and roughness [m^3/cycle]; 60 km/h and 5e-7 by default.
+    jm_omega : ndarray, optional
+        Frequencies of the Jm sum [rad/s], uniformly spaced; the paper's
+        grid (:func:`jm_grid`) by default.
+    method : {"polynomial", "state-space"}
+        ``"polynomial"`` (default): the rational transfer functions of
+        :mod:`iwmlib.indices.batch`, H2 norms in closed form, the most accurate.
+        ``"state-space"``: Lyapunov equation for the H2 norms and a dense
+        frequency response for Jm; an independent second method, less
+        accurate on stiff designs (see :meth:`StateSpace.h2_squared`).
+
+    Returns
+    -------
+    Indices
+        A design that is not asymptotically stable gets ``inf`` for every
+        index, with a ``RuntimeWarning``.
+    """
+    design = design or Design()
+    model = model or iwm_model()
+    road = road or Road()
+    batch = [slot for slot in model.slots if design[slot].is_batch]
+    if batch:
+        raise ValueError(f"evaluate takes one design, but the {batch[0]} has arrays of values; use iwmlib.indices.batch")
+    if method == "state-space":
+        return state_space_indices(design, model, road, jm_omega)
+    if method != "polynomial":
+        raise ValueError(f"unknown method {method!r}; use 'polynomial' or 'state-space'")
+    layouts = {slot: design[slot].tree for slot in model.slots}
+    values = {slot: design[slot].values for slot in model.slots}
+    res = BatchEvaluator(model, layouts, road, base=design, jm_omega=jm_omega, with_jm_h2=True)(values)
+    optional = (lambda arr: None if arr is None else float(arr[0]))
+    return Indices(float(res.J1[0]), float(res.J3[0]), optional(res.Jm), optional(res.Jm_H2))
+
+
+def default_indices(model: LumpedModel | None = None, road: Road | None = None) -> Indices:
+    """Indices of the benchmark design (paper Eq. 7), computed."""
+    return evaluate(Design(), model, road)

@@ -1,0 +1,464 @@
+"""The paper's optimisation studies (Secs. 3-5), cached, resumable and parallel.
+
+=============  ==========================================================  ==========
+study          what                                                        paper
+=============  ==========================================================  ==========
+``bushes``     minimise Jm over the bushes (J1, J3 constrained): damper    Sec. 3.1,
+               bushes (G only, Y only, both), every layout for G alone     Tables 2-3
+               and Y alone, and every (G, Y) pair
+``jm_all``     the three best bush pairs, each with every strut layout,    Sec. 3.2,
+               all parameters at once, for Jm                              Table 4
+``strut``      every strut layout, damper bushes, for J1 and for J3        Sec. 4.1,
+                                                                           Table 5
+``relaxation`` the best strut layout for J1 and for J3, the Jm limit       Sec. 4.2,
+               raised 0 %, 5 %, ..., 100 %, and removed                    Figure 5
+``all``        strut and both bushes at once, for J1 and for J3            Sec. 4.3,
+                                                                           Table 6
+``sensitivity`` damping and inertance of the best designs varied +-20 %    Sec. 5,
+               on a grid, stiffness fixed                                  Figs. 6-7
+=============  ==========================================================  ==========
+
+Where a study has many layout combinations (the bush pairs of ``bushes``,
+the strut-and-bush triples of ``all``), every combination is first
+*screened* with a small budget and the best few are *refined* with the full
+budget (``all`` has a ``shortlist`` stage in between, which takes every
+combination that screened close to the best); every stage is recorded
+(``stage``), so no combination is skipped unseen. Later studies start some
+members of their initial populations from earlier optima (recorded as
+``start_points``): e.g. ``all`` starts from the ``strut`` optimum of its
+strut layout combined with the ``bushes`` optimum of its bush pair.
+
+Each optimisation is cached and verified by :mod:`iwmlib.studies.engine`;
+a study's records are stored by :mod:`iwmlib.studies.store` under a key of
+all the run's inputs, so runs with other inputs never replace each other.
+A study is one entry of :data:`CATALOGUE` (adding one touches only this
+module, a record group in :mod:`~iwmlib.studies.records` if it needs a new
+one, and a summary function).
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Iterable, Mapping, Sequence
+
+import numpy as np
+
+from .._validation import check_seed
+from ..indices import BatchEvaluator
+from ..model import iwm_model
+from ..networks import LAYOUTS
+from ..optimise import METHODS, algorithm_settings, design_from_record
+from ..parameters import VehicleParameters
+from ..road import Road
+from . import summary
+from .engine import Context, default_record, staged, start_point
+from .profiles import PROFILE_SETTINGS, PROFILES, Profile
+from .records import (
+    BUSHES,
+    GROUP_ALL,
+    GROUP_DAMPER,
+    GROUP_PAIR,
+    GROUP_RELAXATION,
+    GROUP_SINGLE,
+    GROUP_STRUT,
+    STAGE_FULL,
+    best,
+    best_by_pair,
+    case_label,
+    pair_rank_group,
+)
+from .store import read_run, run_key, write_run
+
+__all__ = ["Study", "CATALOGUE", "STUDIES", "run_inputs", "run_study", "load_study", "summarise"]
+
+
+# --------------------------------------------------------------------------
+# the studies
+
+
+def _study_bushes(ctx: Context) -> list[dict]:
+    layouts = ctx.layouts
+    default = default_record()
+    full = []
+    for group, slots in ((GROUP_DAMPER, ("stator_bush",)), (GROUP_DAMPER, ("rotor_bush",)), (GROUP_DAMPER, BUSHES)):
+        lay = {slot: "I-1" for slot in slots}
+        problem = ctx.problem("Jm", lay)
+        full.append(ctx.task({"case": case_label(lay), "group": group, "stage": STAGE_FULL}, problem, ctx.profile.budget, [start_point(problem, [default])]))
+    for slot in BUSHES:
+        for name in layouts:
+            if name != "I-1":
+                lay = {slot: name}
+                full.append(ctx.task({"case": case_label(lay), "group": GROUP_SINGLE, "stage": STAGE_FULL}, ctx.problem("Jm", lay), ctx.profile.budget))
+    records = ctx.run(full, "damper and single bushes")
+    by_case = {rec["case"]: rec for rec in records}
+    specs = []
+    for g in layouts:
+        for y in layouts:
+            if (g, y) == ("I-1", "I-1"):
+                continue  # the damper pair above
+            lay = {"stator_bush": g, "rotor_bush": y}
+            problem = ctx.problem("Jm", lay)
+            singles = [by_case.get(case_label({"stator_bush": g})), by_case.get(case_label({"rotor_bush": y})), by_case.get(case_label({slot: "I-1" for slot in BUSHES}))]
+            specs.append(({"case": case_label(lay), "group": GROUP_PAIR}, problem, [start_point(problem, singles)]))
+    return records + staged(ctx, specs, ctx.profile.pair_stages)
+
+
+def _study_jm_all(ctx: Context) -> list[dict]:
+    pairs = sorted(best_by_pair(_dependency(ctx, "bushes"), GROUP_PAIR).values(), key=lambda rec: rec["Jm"])[:3]
+    default = default_record()
+    tasks = []
+    for rank, pair in enumerate(pairs, start=1):
+        for strut in ctx.layouts:
+            lay = {"strut": strut, "stator_bush": pair["stator_bush"]["layout"], "rotor_bush": pair["rotor_bush"]["layout"]}
+            problem = ctx.problem("Jm", lay)
+            labels = {"case": case_label(lay), "group": pair_rank_group(rank), "stage": STAGE_FULL}
+            tasks.append(ctx.task(labels, problem, ctx.profile.budget, [start_point(problem, [pair, default])]))
+    return ctx.run(tasks, "all parameters")
+
+
+def _study_strut(ctx: Context) -> list[dict]:
+    default = default_record()
+    tasks = []
+    for objective in ("J1", "J3"):
+        for strut in ctx.layouts:
+            problem = ctx.problem(objective, {"strut": strut})
+            labels = {"case": case_label({"strut": strut}), "group": GROUP_STRUT, "stage": STAGE_FULL}
+            tasks.append(ctx.task(labels, problem, ctx.profile.budget, [start_point(problem, [default])]))
+    return ctx.run(tasks, "strut layouts")
+
+
+def _study_relaxation(ctx: Context) -> list[dict]:
+    strut = _dependency(ctx, "strut")
+    tasks = []
+    for objective in ("J1", "J3"):
+        start = best(strut, objective=objective)
+        lay = {"strut": start["strut"]["layout"]}
+        for relaxation in ctx.profile.relaxations:
+            problem = ctx.problem(objective, lay, relaxation)
+            labels = {"case": case_label(lay), "group": GROUP_RELAXATION, "stage": STAGE_FULL}
+            tasks.append(ctx.task(labels, problem, ctx.profile.budget, [start_point(problem, [start])]))
+    return ctx.run(tasks, "Jm relaxation")
+
+
+def _study_all(ctx: Context) -> list[dict]:
+    pair_best = best_by_pair(_dependency(ctx, "bushes"))
+    strut = _dependency(ctx, "strut")
+    strut_best = {(rec["objective"], rec["strut"]["layout"]): rec for rec in strut}
+    default = default_record()
+    specs = []
+    for objective in ("J1", "J3"):
+        for h in ctx.layouts:
+            for g in ctx.layouts:
+                for y in ctx.layouts:
+                    lay = {"strut": h, "stator_bush": g, "rotor_bush": y}
+                    problem = ctx.problem(objective, lay)
+                    sources = [strut_best.get((objective, h)), pair_best.get((g, y)), default]
+                    specs.append(({"case": case_label(lay), "group": GROUP_ALL}, problem, [start_point(problem, sources)]))
+    return staged(ctx, specs, ctx.profile.all_stages)
+
+
+def _factors(profile: Profile) -> list[float]:
+    return [float(f) for f in np.linspace(1.0 - profile.spread, 1.0 + profile.spread, profile.grid)]
+
+
+def _sensitivity_case(ctx: Context, case: str, record: dict, slot: str, index: str) -> dict:
+    """Vary damping and inertance of ``slot`` of ``record``'s design on the grid."""
+    design = design_from_record(record)
+    absorber = design[slot]
+    factors = _factors(ctx.profile)
+    damping = factors if "c" in absorber.values else [1.0]
+    inertance = factors if "b" in absorber.values else [1.0]
+    evaluator = BatchEvaluator(iwm_model(ctx.params), {slot: absorber.name}, ctx.road, base=design)
+    rows = []
+    for fc in damping:
+        for fb in inertance:
+            values = dict(absorber.values)
+            if "c" in values:
+                values["c"] *= fc
+            if "b" in values:
+                values["b"] *= fb
+            rows.append([values[name.split(".")[1]] for name in evaluator.parameter_names])
+    result = evaluator(np.array(rows))
+    shape = (len(damping), len(inertance))
+    grids = {name: getattr(result, name).reshape(shape).tolist() for name in ("J1", "J3", "Jm")}
+    grid = np.array(grids[index])
+    default = record["default"][index]
+    worst = float(grid.max())
+    optimum = float(record[index])
+    where = np.unravel_index(int(grid.argmax()), shape)
+    return {
+        "study": ctx.name,
+        "case": case,
+        "profile": ctx.profile_name,
+        "index": index,
+        "slot": slot,
+        "source_study": record["study"],
+        "source_case": record["case"],
+        "strut": record["strut"],
+        "stator_bush": record["stator_bush"],
+        "rotor_bush": record["rotor_bush"],
+        "factors": factors,
+        "damping_factors": damping,
+        "inertance_factors": inertance,
+        "grid": grids[index],
+        "grids": grids,
+        "optimum": optimum,
+        "default": default,
+        "worst": worst,
+        "worst_factors": {"damping": damping[where[0]], "inertance": inertance[where[1]]},
+        "worst_change_percent": 100.0 * (worst / optimum - 1.0),
+        "improvement_vs_default_percent": 100.0 * (worst / default - 1.0),
+        "optimum_improvement_percent": 100.0 * (optimum / default - 1.0),
+        "limits": record["limits"],
+        "worst_constraint_ratio": {
+            name: float(np.max(np.array(grids[name])) / limit) for name, limit in record["limits"].items() if limit
+        },
+    }
+
+
+def _study_sensitivity(ctx: Context) -> list[dict]:
+    every = _dependency(ctx, "all")
+    bushes = _dependency(ctx, "bushes")
+    records = [
+        _sensitivity_case(ctx, "strut-J1", best(every, objective="J1"), "strut", "J1"),
+        _sensitivity_case(ctx, "strut-J3", best(every, objective="J3"), "strut", "J3"),
+    ]
+    top = best(bushes, objective="Jm")
+    for case, slot in (("G-Jm", "stator_bush"), ("Y-Jm", "rotor_bush")):
+        records.append(_sensitivity_case(ctx, case, top, slot, "Jm"))
+    return records
+
+
+@dataclass(frozen=True)
+class Study:
+    """One study of the catalogue.
+
+    Attributes
+    ----------
+    name : str
+        Name used by :func:`run_study` and ``iwm optimise``.
+    run : callable
+        ``run(ctx) -> records``.
+    summary : callable
+        ``summary(records) -> rows`` (see :mod:`iwmlib.studies.summary`).
+    description : str
+        What it does, and where in the paper.
+    """
+
+    name: str
+    run: Callable[[Context], list[dict]]
+    summary: Callable[[Sequence[Mapping]], list[dict]]
+    description: str
+
+
+#: The studies, in dependency order.
+CATALOGUE: dict[str, Study] = {
+    study.name: study
+    for study in (
+        Study("bushes", _study_bushes, summary.summarise_bushes, "bushes for Jm (Sec. 3.1, Tables 2-3)"),
+        Study("jm_all", _study_jm_all, summary.summarise_jm_all, "all parameters for Jm (Sec. 3.2, Table 4)"),
+        Study("strut", _study_strut, summary.summarise_strut, "strut layouts for J1 and J3 (Sec. 4.1, Table 5)"),
+        Study("relaxation", _study_relaxation, summary.summarise_relaxation, "Jm limit relaxed (Sec. 4.2, Fig. 5)"),
+        Study("all", _study_all, summary.summarise_all, "all parameters for J1 and J3 (Sec. 4.3, Table 6)"),
+        Study("sensitivity", _study_sensitivity, summary.summarise_sensitivity, "+-20 % grids (Sec. 5, Figs. 6-7)"),
+    )
+}
+#: Study names, in dependency order.
+STUDIES: tuple[str, ...] = tuple(CATALOGUE)
+
+
+def _check_name(name: str) -> None:
+    if name not in CATALOGUE:
+        raise ValueError(f"unknown study {name!r}; known: {', '.join(STUDIES)}")
+
+
+def _check_layouts(layouts: Sequence[str] | None, profile: Profile) -> tuple[str, ...]:
+    if layouts is None:
+        return profile.layouts
+    if isinstance(layouts, str) or not isinstance(layouts, Iterable):
+        raise ValueError(f"layouts must be a sequence of layout names, got {layouts!r}")
+    names = tuple(dict.fromkeys(layouts))
+    if not names:
+        raise ValueError("layouts must name at least one layout")
+    for name in names:
+        if name not in LAYOUTS:
+            raise ValueError(f"unknown layout {name!r}; known: {', '.join(LAYOUTS)}")
+    return names
+
+
+def _check_jobs(n_jobs: int | None) -> int:
+    if n_jobs is None:
+        return os.cpu_count() or 1
+    if isinstance(n_jobs, bool) or not isinstance(n_jobs, int) or n_jobs == 0 or n_jobs < -1:
+        raise ValueError(f"n_jobs must be a positive integer or -1 (all CPUs), got {n_jobs!r}")
+    return n_jobs
+
+
+def run_inputs(ctx: Context) -> dict:
+    """Everything that determines a study run's records (the key of its result file)."""
+    defaults = VehicleParameters().as_dict()
+    params = ctx.params.as_dict()
+    return {
+        "study": ctx.name,
+        "profile": ctx.profile_name,
+        "params": params,
+        "overrides": {k: v for k, v in params.items() if v != defaults[k]},
+        "road": {"speed": ctx.road.speed, "kappa": ctx.road.kappa},
+        "method": ctx.method,
+        "seed": ctx.seed,
+        "layouts": list(ctx.layouts),
+        "algorithm": algorithm_settings(),
+    }
+
+
+def _context(
+    name: str,
+    profile: str,
+    params: VehicleParameters | None,
+    road: Road | None,
+    method: str | None,
+    seed: int,
+    n_jobs: int | None,
+    results_dir: str | os.PathLike,
+    progress: bool,
+    layouts: Sequence[str] | None,
+) -> Context:
+    _check_name(name)
+    if profile not in PROFILES:
+        raise ValueError(f"unknown profile {profile!r}; use one of: {', '.join(PROFILES)}")
+    method = "fast" if method is None else method
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}; use one of: {', '.join(METHODS)}")
+    if params is not None and not isinstance(params, VehicleParameters):
+        raise ValueError(f"params must be a VehicleParameters, got {type(params).__name__}")
+    if road is not None and not isinstance(road, Road):
+        raise ValueError(f"road must be a Road, got {type(road).__name__}")
+    return Context(
+        name=name,
+        profile_name=profile,
+        params=params or VehicleParameters(),
+        road=road or Road(),
+        method=method,
+        seed=check_seed(seed),
+        n_jobs=_check_jobs(n_jobs),
+        results_dir=Path(results_dir),
+        progress=progress,
+        layouts=_check_layouts(layouts, PROFILE_SETTINGS[profile]),
+    )
+
+
+def _dependency(ctx: Context, name: str) -> list[dict]:
+    """Records of study ``name`` with the inputs of ``ctx`` (from the cache where possible)."""
+    return run_study(
+        name,
+        ctx.profile_name,
+        params=ctx.params,
+        road=ctx.road,
+        method=ctx.method,
+        seed=ctx.seed,
+        n_jobs=ctx.n_jobs,
+        results_dir=ctx.results_dir,
+        progress=ctx.progress,
+        layouts=ctx.layouts,
+    )
+
+
+def run_study(
+    name: str,
+    profile: str = "quick",
+    *,
+    params: VehicleParameters | None = None,
+    road: Road | None = None,
+    method: str | None = None,
+    seed: int = 0,
+    n_jobs: int | None = None,
+    results_dir: str | os.PathLike = "results",
+    progress: bool = True,
+    layouts: Sequence[str] | None = None,
+) -> list[dict]:
+    """Run (or resume, or read from the cache) one study.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`STUDIES`.
+    profile : {"quick", "full"}
+        Budgets and layout subsets (:data:`~iwmlib.studies.profiles.PROFILE_SETTINGS`).
+    params : VehicleParameters, optional
+        Vehicle; the reconstructed Table 1 by default.
+    road : Road, optional
+        Speed [m/s] and roughness [m^3/cycle]; the paper's road by default.
+    method : {"fast", "paper"}, optional
+        Optimisation method (``"fast"`` by default).
+    seed : int
+        Seed of every optimisation of the study.
+    n_jobs : int, optional
+        Parallel workers (joblib); all CPUs by default, 1 runs in-process.
+    results_dir : str or path
+        Where the run's file (``<study>/<key>.json``) and ``cache/`` are written.
+    progress : bool
+        Show progress bars (tqdm).
+    layouts : sequence of str, optional
+        Override of the profile's layout subset (for every location, and
+        for the studies this one depends on).
+
+    Returns
+    -------
+    list of dict
+        The study's records (:class:`~iwmlib.studies.records.StudyRecord`,
+        or :class:`~iwmlib.studies.records.SensitivityRecord` for
+        ``sensitivity``).
+
+    Raises
+    ------
+    ValueError
+        For an unknown study, profile, method or layout, or a bad seed or
+        number of jobs.
+    OSError
+        If the results directory cannot be written and something had to be
+        computed or stored.
+    """
+    ctx = _context(name, profile, params, road, method, seed, n_jobs, results_dir, progress, layouts)
+    records = CATALOGUE[name].run(ctx)
+    ctx.report_recomputed()
+    write_run(ctx.results_dir, name, run_inputs(ctx), records)
+    return records
+
+
+def load_study(
+    name: str,
+    profile: str = "quick",
+    *,
+    params: VehicleParameters | None = None,
+    road: Road | None = None,
+    method: str | None = None,
+    seed: int = 0,
+    results_dir: str | os.PathLike = "results",
+    layouts: Sequence[str] | None = None,
+) -> list[dict]:
+    """Records of the stored run of a study with exactly these inputs (see :func:`run_study`).
+
+    Raises
+    ------
+    ValueError
+        For an unknown study or bad inputs.
+    FileNotFoundError
+        If no run with these inputs is stored in ``results_dir``.
+    """
+    ctx = _context(name, profile, params, road, method, seed, 1, results_dir, False, layouts)
+    inputs = run_inputs(ctx)
+    records = read_run(ctx.results_dir, name, inputs)
+    if records is None:
+        raise FileNotFoundError(
+            f"no stored run of study {name!r} with these inputs in {results_dir} "
+            f"(key {run_key(inputs)}; see `iwm results`, or run it with run_study)"
+        )
+    return records
+
+
+def summarise(name: str, records: Sequence[Mapping]) -> list[dict]:
+    """Summary rows of a study's best results (see :mod:`iwmlib.studies.summary`)."""
+    _check_name(name)
+    return CATALOGUE[name].summary(records)

@@ -1,0 +1,318 @@
+"""The task engine of the studies: optimisations cached by their inputs, run in parallel.
+
+Each optimisation of a study is a :class:`Task`; its record is cached under
+``<results_dir>/cache/<key>.json``, the key a hash of all its inputs (vehicle,
+road, bounds, base design, layouts, objective, relaxation, method, budget,
+seed, start points and the optimiser's fixed settings), so a rerun computes
+only what is missing and an interrupted study resumes. A cached record is
+used only after it is checked against what was asked (:func:`cache_problem`):
+its stored key, schema, problem and settings must match and its indices must
+be those of its design; otherwise it is recomputed, and reported once.
+Workers only compute; the parent process writes the cache.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Mapping, Sequence
+
+from ..cache import JsonCache, cache_key
+from ..indices import evaluate
+from ..model import Design, iwm_model
+from ..optimise import (
+    FEASIBILITY_MARGIN,
+    SCHEMA_VERSION,
+    Budget,
+    Problem,
+    algorithm_settings,
+    design_from_record,
+    optimise,
+    start_point_from_record,
+)
+from ..parameters import VehicleParameters
+from ..road import Road
+from .profiles import PROFILE_SETTINGS, Profile, Stage
+
+__all__ = ["Task", "Context", "CacheMismatchWarning", "cache_problem", "staged", "start_point", "default_record"]
+
+#: Relative tolerance of the check that a cached record's indices are those of its design.
+CACHE_RTOL = 1e-9
+
+
+class CacheMismatchWarning(UserWarning):
+    """Cached results did not match what was asked and were recomputed."""
+
+
+@dataclass(frozen=True)
+class Task:
+    """One optimisation of a study: labels for its record and its inputs."""
+
+    labels: dict
+    problem: Problem
+    method: str
+    budget: Budget
+    seed: int
+    start_points: tuple = ()
+
+    @property
+    def key(self) -> str:
+        """Cache key: a hash of every input of the optimisation."""
+        return cache_key(
+            {
+                "algorithm": algorithm_settings(),
+                "problem": self.problem.as_dict(),
+                "method": self.method,
+                "budget": self.budget.as_dict(),
+                "seed": self.seed,
+                "start_points": [dict(sorted(p.items())) for p in self.start_points],
+            }
+        )
+
+    def solve(self) -> dict:
+        """Run the optimisation; the record (with its ``key``)."""
+        record = optimise(self.problem, self.method, self.budget, self.seed, start_points=self.start_points).record
+        record["key"] = self.key
+        return record
+
+
+def _solve(i: int, task: Task) -> tuple[int, dict]:
+    """Optimise task number ``i`` (runs in a worker); returns (i, record)."""
+    return i, task.solve()
+
+
+def _close(a: Any, b: Any) -> bool:
+    if not isinstance(a, (int, float)) or not isinstance(b, (int, float)):
+        return False
+    if math.isinf(a) or math.isinf(b):
+        return a == b
+    return math.isclose(a, b, rel_tol=CACHE_RTOL, abs_tol=0.0)
+
+
+def cache_problem(record: Any, task: Task, key: str, default: Mapping[str, float]) -> str | None:
+    """Why a cached ``record`` cannot stand for ``task`` (None if it can).
+
+    Checks the stored key and schema, the problem, method, budget and seed,
+    that the design has the task's layouts, that its indices are those of
+    its design (re-evaluated, to :data:`CACHE_RTOL`), that the default
+    indices are those of the base design and that a feasible record holds
+    its limits.
+    """
+    if not isinstance(record, dict):
+        return f"not a record ({type(record).__name__})"
+    problem = task.problem
+    expected = {
+        "key": key,
+        "schema": SCHEMA_VERSION,
+        "objective": problem.objective,
+        "relaxation": problem.relaxation,
+        "method": task.method,
+        "seed": task.seed,
+        "budget": task.budget.as_dict(),
+        "params": problem.params.as_dict(),
+        "road": {"speed": problem.road.speed, "kappa": problem.road.kappa},
+        "variables": list(problem.variables),
+    }
+    for name, value in expected.items():
+        if record.get(name) != value:
+            return f"stored {name} differs from the one asked"
+    try:
+        design = design_from_record(record)
+    except (KeyError, TypeError, ValueError) as exc:
+        return f"its design cannot be read ({exc})"
+    for slot, layout in problem.layouts.items():
+        if design[slot].name != layout:
+            return f"its {slot} is not a {layout}"
+    indices = evaluate(design, iwm_model(problem.params), problem.road).as_dict()
+    for name, value in indices.items():
+        if value is not None and not _close(record.get(name), value):
+            return f"its {name} is not that of its design"
+    for name, value in default.items():
+        if not _close((record.get("default") or {}).get(name), value):
+            return f"its default {name} is not that of the base design"
+    if record.get("feasible") is not True and record.get("feasible") is not False:
+        return "its feasibility is missing"
+    if record["feasible"]:
+        for name, limit in (record.get("limits") or {}).items():
+            if limit is not None and indices[name] > limit * (1.0 + FEASIBILITY_MARGIN) + 0.0:
+                return f"it is marked feasible but {name} exceeds its limit"
+    return None
+
+
+@dataclass
+class Context:
+    """Inputs shared by the optimisations of one run of a study.
+
+    Attributes
+    ----------
+    name : str
+        The study.
+    profile_name : str
+        ``"quick"`` or ``"full"``.
+    params : VehicleParameters
+        Vehicle [kg, N/m].
+    road : Road
+        Speed [m/s] and roughness [m^3/cycle].
+    method : str
+        Optimiser method.
+    seed : int
+        Seed of every optimisation.
+    n_jobs : int
+        Parallel workers (joblib); 1 runs in-process.
+    results_dir : Path
+        Where the cache is.
+    progress : bool
+        Show progress bars.
+    layouts : tuple of str
+        Layouts tried at each location.
+    """
+
+    name: str
+    profile_name: str
+    params: VehicleParameters
+    road: Road
+    method: str
+    seed: int
+    n_jobs: int
+    results_dir: Path
+    progress: bool
+    layouts: tuple[str, ...]
+    profile: Profile = field(init=False)
+    recomputed: list = field(init=False, default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.profile = PROFILE_SETTINGS[self.profile_name]
+
+    @property
+    def cache(self) -> JsonCache:
+        """The optimisation cache, ``<results_dir>/cache``."""
+        return JsonCache(self.results_dir / "cache")
+
+    def problem(self, objective: str, layouts: Mapping[str, str], relaxation: float | None = 0.0) -> Problem:
+        """A problem of this run's vehicle and road."""
+        return Problem(objective, dict(layouts), relaxation, self.params, self.road)
+
+    def task(self, labels: dict, problem: Problem, budget: Budget, start_points: Iterable[Mapping] = ()) -> Task:
+        """A task of this run's method and seed."""
+        points = tuple(dict(p) for p in start_points if p)
+        return Task(labels, problem, self.method, budget, self.seed, points)
+
+    def _default_indices(self, problem: Problem) -> dict[str, float]:
+        values = evaluate(problem.base, iwm_model(problem.params), problem.road).as_dict()
+        return {name: value for name, value in values.items() if name in ("J1", "J3", "Jm")}
+
+    def _checked(self, task: Task, key: str) -> dict | None:
+        record = self.cache.get(key)
+        if record is None:
+            return None
+        reason = cache_problem(record, task, key, self._default_indices(task.problem))
+        if reason is None:
+            return record
+        self.recomputed.append((self.cache.path(key), reason))
+        return None
+
+    def run(self, tasks: Sequence[Task], stage: str) -> list[dict]:
+        """Records of ``tasks`` (verified cached ones read, the rest optimised in parallel)."""
+        from joblib import Parallel, delayed
+        from tqdm.auto import tqdm
+
+        keys = [task.key for task in tasks]
+        records: list[dict | None] = [self._checked(task, key) for task, key in zip(tasks, keys)]
+        todo = [i for i, rec in enumerate(records) if rec is None]
+        with tqdm(
+            total=len(tasks),
+            initial=len(tasks) - len(todo),
+            desc=f"{self.name}: {stage}",
+            disable=not self.progress,
+            unit="opt",
+            leave=False,
+        ) as bar:
+            if len(todo) <= 1 or self.n_jobs == 1:
+                results = (_solve(i, tasks[i]) for i in todo)
+            else:
+                parallel = Parallel(n_jobs=self.n_jobs, return_as="generator_unordered")
+                results = parallel(delayed(_solve)(i, tasks[i]) for i in todo)
+            for i, record in results:
+                self.cache.put(keys[i], record)  # the parent writes: workers need no shared file system
+                records[i] = record
+                bar.update()
+        return [self.labelled(task.labels, rec) for task, rec in zip(tasks, records)]
+
+    def labelled(self, labels: Mapping, record: Mapping) -> dict:
+        """A study record: study name, labels and profile, then the optimisation record."""
+        return {"study": self.name, **labels, "profile": self.profile_name, **record}
+
+    def report_recomputed(self) -> None:
+        """Warn once if cached records were recomputed because they did not match."""
+        if self.recomputed:
+            path, reason = self.recomputed[0]
+            more = f" (and {len(self.recomputed) - 1} more)" if len(self.recomputed) > 1 else ""
+            warnings.warn(
+                f"{len(self.recomputed)} cached result(s) of study {self.name!r} did not match what was asked "
+                f"and were recomputed: {path.name}: {reason}{more}",
+                CacheMismatchWarning,
+                stacklevel=3,
+            )
+            self.recomputed.clear()
+
+
+def start_point(problem: Problem, records: Iterable[Mapping | None]) -> dict[str, float]:
+    """One start point taking each variable from the first record that has it."""
+    point: dict[str, float] = {}
+    for record in records:
+        if record:
+            for name, value in start_point_from_record(record, problem).items():
+                point.setdefault(name, value)
+    return point
+
+
+def default_record() -> dict:
+    """The benchmark design as a record (``{slot: {"layout": ..., symbol: value}}``)."""
+    return Design().as_record()
+
+
+def _selected(records: Sequence[dict], stage: Stage) -> list[int]:
+    """Indices of the records (of one objective) that enter ``stage``."""
+    order = sorted(range(len(records)), key=lambda i: records[i][records[i]["objective"]])
+    if not order:
+        return []
+    best_value = records[order[0]][records[order[0]]["objective"]]
+    chosen = [
+        i
+        for rank, i in enumerate(order)
+        if rank < (stage.keep or 0) or records[i][records[i]["objective"]] <= best_value * (1.0 + stage.tolerance)
+    ]
+    return chosen[: stage.cap] if stage.cap is not None else chosen
+
+
+def staged(ctx: Context, specs: Sequence[tuple[dict, Problem, list]], stages: Sequence[Stage]) -> list[dict]:
+    """Optimise every (labels, problem, start points) in ``stages`` (screen, ..., refine).
+
+    The first stage optimises every combination; each later one the
+    selection of :func:`_selected` among the previous stage's records (per
+    objective), starting from their previous optimum. Returns the records
+    of every stage, stage after stage.
+    """
+    first, *later = stages
+    current = list(range(len(specs)))
+    previous = ctx.run(
+        [ctx.task({**labels, "stage": first.name}, p, first.budget, pts) for labels, p, pts in specs], first.name
+    )
+    records = list(previous)
+    for stage in later:
+        chosen: list[int] = []
+        for objective in dict.fromkeys(specs[i][1].objective for i in current):
+            mine = [k for k, i in enumerate(current) if specs[i][1].objective == objective]
+            chosen += [mine[k] for k in _selected([previous[k] for k in mine], stage)]
+        tasks = []
+        for k in chosen:
+            labels, problem, points = specs[current[k]]
+            start = [start_point_from_record(previous[k], problem), *points]
+            tasks.append(ctx.task({**labels, "stage": stage.name}, problem, stage.budget, start))
+        current = [current[k] for k in chosen]
+        previous = ctx.run(tasks, stage.name)
+        records += previous
+    return records
+

@@ -1,0 +1,125 @@
+"""Budgets and layout subsets of the study profiles: ``quick`` (tests, CI) and ``full`` (the book)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..networks import LAYOUTS
+from ..optimise import Budget
+from .records import STAGE_REFINE, STAGE_SCREEN, STAGE_SHORTLIST
+
+__all__ = ["PROFILES", "PROFILE_SETTINGS", "Profile", "Stage"]
+
+#: Profiles: ``quick`` (tests, CI) and ``full`` (the book).
+PROFILES: tuple[str, ...] = ("quick", "full")
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One stage of a study with many layout combinations.
+
+    The first stage optimises every combination; each later stage takes,
+    per objective, the best ``keep`` of the previous stage, and also every
+    one whose objective is within ``tolerance`` (relative) of the best of
+    the previous stage, at most ``cap`` in all; it starts from their
+    previous optima.
+
+    Parameters
+    ----------
+    name : str
+        Stage label of the records (``"screen"``, ``"shortlist"``, ``"refine"``).
+    budget : Budget
+        Budget of each optimisation of the stage.
+    keep : int, optional
+        Best combinations taken from the previous stage (None: all; the first stage).
+    tolerance : float
+        Also take those within this relative distance of the best (0.005 = 0.5 %).
+    cap : int, optional
+        At most this many per objective.
+    """
+
+    name: str
+    budget: Budget
+    keep: int | None = None
+    tolerance: float = 0.0
+    cap: int | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.budget, Budget):
+            raise ValueError(f"stage {self.name!r}: budget must be a Budget, got {self.budget!r}")
+        for name in ("keep", "cap"):
+            value = getattr(self, name)
+            if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 1):
+                raise ValueError(f"stage {self.name!r}: {name} must be a positive integer or None, got {value!r}")
+        if not (isinstance(self.tolerance, (int, float)) and 0.0 <= self.tolerance < float("inf")):
+            raise ValueError(f"stage {self.name!r}: tolerance must be a finite number >= 0, got {self.tolerance!r}")
+
+
+@dataclass(frozen=True)
+class Profile:
+    """Budgets and layout subsets of a profile.
+
+    Parameters
+    ----------
+    layouts : tuple of str
+        Layouts tried at each location.
+    budget : Budget
+        Budget of a full optimisation (the studies without stages).
+    pair_stages : tuple of Stage
+        Stages of the bush pairs of ``bushes``.
+    all_stages : tuple of Stage
+        Stages of the strut-and-bushes combinations of ``all``.
+    relaxations : tuple of float or None
+        Jm relaxations of the ``relaxation`` study (None: constraint removed).
+    grid : int
+        Grid points per axis of the ``sensitivity`` study.
+    spread : float
+        Relative variation of damping and inertance in ``sensitivity`` (0.2 = +-20 %).
+    """
+
+    layouts: tuple[str, ...]
+    budget: Budget
+    pair_stages: tuple[Stage, ...]
+    all_stages: tuple[Stage, ...]
+    relaxations: tuple
+    grid: int
+    spread: float = 0.2
+
+
+_QUICK_BUDGET = Budget(population=6, generations=25, local_evaluations=300, local_starts=1)
+_FULL_BUDGET = Budget(population=15, generations=150, local_evaluations=3000, local_starts=2)
+
+#: Settings of each profile.
+PROFILE_SETTINGS: dict[str, Profile] = {
+    "quick": Profile(
+        layouts=("I-1", "III-3", "III-4"),
+        budget=_QUICK_BUDGET,
+        pair_stages=(
+            Stage(STAGE_SCREEN, Budget(population=4, generations=8, local_evaluations=100, local_starts=1)),
+            Stage(STAGE_REFINE, _QUICK_BUDGET, keep=1),
+        ),
+        all_stages=(
+            Stage(STAGE_SCREEN, Budget(population=3, generations=4, local_evaluations=100, local_starts=1)),
+            Stage(STAGE_REFINE, _QUICK_BUDGET, keep=1),
+        ),
+        relaxations=(0.0, 0.5, 1.0, None),
+        grid=5,
+    ),
+    "full": Profile(
+        layouts=tuple(LAYOUTS),
+        budget=_FULL_BUDGET,
+        pair_stages=(
+            Stage(STAGE_SCREEN, Budget(population=6, generations=25, local_evaluations=600, local_starts=2)),
+            Stage(STAGE_REFINE, _FULL_BUDGET, keep=8),
+        ),
+        all_stages=(
+            Stage(STAGE_SCREEN, Budget(population=3, generations=8, local_evaluations=600, local_starts=2)),
+            # J3 of the best strut with any bush pair screens within ~0.2 %: keep that whole band
+            Stage(STAGE_SHORTLIST, Budget(population=8, generations=60, local_evaluations=3000, local_starts=2),
+                  keep=8, tolerance=0.005, cap=96),
+            Stage(STAGE_REFINE, _FULL_BUDGET, keep=8),
+        ),
+        relaxations=tuple(round(0.05 * i, 2) for i in range(21)) + (None,),
+        grid=21,
+    ),
+}

@@ -1,0 +1,295 @@
+"""Typed study records, their vocabulary, and the domain queries on them.
+
+A study's result is a list of records. Their schema is declared here once
+(:class:`OptimisationRecord`, :class:`StudyRecord`, :class:`SensitivityRecord`;
+every key with its unit), with the group and stage vocabulary as named
+constants, and the questions the book and the command line ask of them
+("the best damper pair", "the relaxation curve") answered by one function
+each. Records stay plain JSON-ready dicts, so the files on disk are readable
+without iwmlib.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Iterable, Mapping, Sequence, TypedDict
+
+from ..quantities import SLOT_SYMBOLS, SLOTS
+
+__all__ = [
+    "RECORD_SCHEMA",
+    "AbsorberRecord",
+    "OptimisationRecord",
+    "StudyRecord",
+    "SensitivityRecord",
+    "GROUP_DAMPER",
+    "GROUP_SINGLE",
+    "GROUP_PAIR",
+    "GROUP_STRUT",
+    "GROUP_RELAXATION",
+    "GROUP_ALL",
+    "pair_rank_group",
+    "STAGE_FULL",
+    "STAGE_SCREEN",
+    "STAGE_SHORTLIST",
+    "STAGE_REFINE",
+    "BUSHES",
+    "case_label",
+    "layouts_of",
+    "optimised_slots",
+    "best",
+    "find_best",
+    "best_damper",
+    "best_single",
+    "best_pair",
+    "best_by_pair",
+    "relaxation_curve",
+    "relaxation_reach",
+]
+
+#: Version of the study result files (:mod:`iwmlib.studies.store`) and of these records.
+RECORD_SCHEMA = "iwm-study-1"
+
+#: Record groups: damper bushes; one inerter bush; a pair of bushes; strut layouts;
+#: the Jm relaxation; all three locations at once.
+GROUP_DAMPER = "damper"
+GROUP_SINGLE = "single"
+GROUP_PAIR = "pair"
+GROUP_STRUT = "strut"
+GROUP_RELAXATION = "relaxation"
+GROUP_ALL = "all"
+
+#: Stages: a single full-budget optimisation; the screening, shortlist and refining stages.
+STAGE_FULL = "full"
+STAGE_SCREEN = "screen"
+STAGE_SHORTLIST = "shortlist"
+STAGE_REFINE = "refine"
+
+#: The two bush locations.
+BUSHES: tuple[str, ...] = ("stator_bush", "rotor_bush")
+
+
+def pair_rank_group(rank: int) -> str:
+    """Group of the all-parameter Jm study built on the ``rank``-th best bush pair (``"pair 1"``)."""
+    return f"{GROUP_PAIR} {rank}"
+
+
+class AbsorberRecord(TypedDict, total=False):
+    """One absorber: ``layout`` (a name of :data:`iwmlib.networks.LAYOUTS`) and its element values."""
+
+    layout: str
+    k: float  # stiffness [N/m]
+    c: float  # damping [N s/m]
+    b: float  # inertance [kg]
+
+
+class OptimisationRecord(TypedDict):
+    """What :func:`iwmlib.optimise.optimise` returns (``result.record``)."""
+
+    objective: str  # "J1", "J3" or "Jm"
+    relaxation: float | None  # Jm limit raised by this fraction; None: Jm unconstrained
+    strut: AbsorberRecord
+    stator_bush: AbsorberRecord
+    rotor_bush: AbsorberRecord
+    J1: float  # body acceleration [m/s^2]
+    J3: float  # tyre load [N]
+    Jm: float  # gap deformation, 0-25 Hz [m]
+    Jm_H2: float  # gap deformation, full band [m]
+    default: dict[str, float]  # indices of the default design [SI]
+    limits: dict[str, float | None]  # constraint limits [SI]; None: not constrained
+    slacks: dict[str, float]  # limit minus value [SI]
+    active_constraints: list[str]
+    feasible: bool
+    improvement: dict[str, float]  # change against the default [%]
+    variables: list[str]  # "slot.symbol" names of the optimised values
+    fallback: str | None  # "default" if no candidate held the constraints
+    search_best: float
+    crosscheck_rel_diff: float  # polynomial vs state-space route [relative]
+    crosscheck_ok: bool
+    method: str
+    budget: dict[str, int]
+    seed: int
+    start_points: int  # number of start points given
+    evaluations: int
+    global_evaluations: int
+    wall_time_s: float  # [s]
+    params: dict[str, float]  # vehicle [kg, N/m]
+    road: dict[str, float]  # speed [m/s], kappa [m^3/cycle]
+    bounds: dict[str, list[float]]  # search bounds [N/m, N s/m, kg]
+    schema: str  # optimiser schema (iwmlib.optimise.SCHEMA_VERSION)
+
+
+class StudyRecord(OptimisationRecord):
+    """An optimisation record of a study: labels and its cache key added."""
+
+    study: str
+    case: str  # "H=III-2, G=I-1" (the variable locations)
+    group: str  # one of the GROUP_* constants (or pair_rank_group)
+    stage: str  # one of the STAGE_* constants
+    profile: str
+    key: str  # cache key of the optimisation
+
+
+class SensitivityRecord(TypedDict):
+    """A grid of the sensitivity study: damping and inertance of one location varied."""
+
+    study: str
+    case: str  # "strut-J1", "strut-J3", "G-Jm", "Y-Jm"
+    profile: str
+    index: str  # the index studied
+    slot: str
+    source_study: str
+    source_case: str
+    strut: AbsorberRecord
+    stator_bush: AbsorberRecord
+    rotor_bush: AbsorberRecord
+    factors: list[float]
+    damping_factors: list[float]
+    inertance_factors: list[float]
+    grid: list[list[float]]  # the index over the grid [SI]
+    grids: dict[str, list[list[float]]]  # every index over the grid [SI]
+    optimum: float  # [SI]
+    default: float  # [SI]
+    worst: float  # [SI]
+    worst_factors: dict[str, float]
+    worst_change_percent: float  # [%]
+    improvement_vs_default_percent: float  # [%]
+    optimum_improvement_percent: float  # [%]
+    limits: dict[str, float | None]
+    worst_constraint_ratio: dict[str, float]
+
+
+# --------------------------------------------------------------------------
+# accessors
+
+
+def case_label(layouts: Mapping[str, str]) -> str:
+    """``"H=III-2, G=I-1, Y=III-5"`` for the variable locations."""
+    return ", ".join(f"{SLOT_SYMBOLS[slot]}={layouts[slot]}" for slot in SLOTS if slot in layouts)
+
+
+def layouts_of(record: Mapping) -> dict[str, str]:
+    """``{slot: layout}`` of every location of a record's design."""
+    return {slot: (record.get(slot) or {}).get("layout", "I-1") for slot in SLOTS}
+
+
+def optimised_slots(record: Mapping) -> list[str]:
+    """Locations whose absorber a record optimised (from its ``variables``), in :data:`SLOTS` order."""
+    variables = record.get("variables") or []
+    slots = [slot for slot in SLOTS if any(v.split(".", 1)[0] == slot for v in variables)]
+    return slots or [slot for slot in SLOTS if layouts_of(record)[slot] != "I-1"]
+
+
+# --------------------------------------------------------------------------
+# queries
+
+
+def best(
+    records: Iterable[Mapping],
+    objective: str | None = None,
+    where: Callable[[Mapping], bool] | Mapping[str, Any] | None = None,
+) -> dict:
+    """The feasible record with the lowest objective value.
+
+    Parameters
+    ----------
+    records : iterable of dict
+        Optimisation records (e.g. of :func:`iwmlib.studies.run_study`).
+    objective : {"J1", "J3", "Jm"}, optional
+        Only records minimising this index; required if the records mix
+        objectives.
+    where : callable or mapping, optional
+        Further filter: a predicate on a record, or ``{key: value}`` pairs
+        a record must match (e.g. ``{"group": "pair", "stage": "refine"}``).
+
+    Raises
+    ------
+    ValueError
+        If no record matches, or the objectives are mixed and none is given.
+    """
+    if callable(where):
+        keep = where
+    else:
+        pairs = dict(where or {})
+
+        def keep(rec: Mapping) -> bool:
+            return all(rec.get(k) == v for k, v in pairs.items())
+
+    candidates = [
+        rec
+        for rec in records
+        if "objective" in rec
+        and rec.get("feasible")
+        and (objective is None or rec["objective"] == objective)
+        and keep(rec)
+    ]
+    if not candidates:
+        raise ValueError(f"no feasible record matches objective={objective!r}, where={where!r}")
+    objectives = {rec["objective"] for rec in candidates}
+    if len(objectives) > 1:
+        raise ValueError(f"records minimise different indices ({', '.join(sorted(objectives))}); pass objective=")
+    return dict(min(candidates, key=lambda rec: rec[rec["objective"]]))
+
+
+def find_best(records: Iterable[Mapping], **kwargs) -> dict | None:
+    """:func:`best`, or None where no record matches."""
+    try:
+        return best(records, **kwargs)
+    except ValueError:
+        return None
+
+
+def best_damper(records: Iterable[Mapping], slots: Sequence[str]) -> dict:
+    """Best Jm record of the damper bushes at exactly ``slots`` (the bush study)."""
+    wanted = [slot for slot in SLOTS if slot in slots]
+    return best(
+        records, "Jm", lambda r: r.get("group") == GROUP_DAMPER and optimised_slots(r) == wanted
+    )
+
+
+def best_single(records: Iterable[Mapping], slot: str) -> dict:
+    """Best Jm record with one inerter-integrated bush at ``slot`` (the bush study)."""
+    return best(records, "Jm", lambda r: r.get("group") == GROUP_SINGLE and optimised_slots(r) == [slot])
+
+
+def best_pair(records: Iterable[Mapping]) -> dict:
+    """Best Jm record over every pair of bush layouts (the bush study)."""
+    return best(records, "Jm", {"group": GROUP_PAIR})
+
+
+def best_by_pair(records: Iterable[Mapping], group: str | None = None) -> dict[tuple[str, str], dict]:
+    """Lowest-Jm feasible record of each (G, Y) layout pair."""
+    found: dict[tuple[str, str], dict] = {}
+    for rec in records:
+        if rec["feasible"] and (group is None or rec.get("group") == group):
+            pair = (rec["stator_bush"]["layout"], rec["rotor_bush"]["layout"])
+            if pair not in found or rec["Jm"] < found[pair]["Jm"]:
+                found[pair] = rec
+    return found
+
+
+def relaxation_curve(records: Iterable[Mapping], objective: str) -> list[dict]:
+    """Records of the relaxation study minimising ``objective``, by rising Jm limit (removed last)."""
+    mine = [rec for rec in records if rec.get("objective") == objective and "relaxation" in rec]
+    return sorted(mine, key=lambda r: float("inf") if r["relaxation"] is None else r["relaxation"])
+
+
+def relaxation_reach(records: Iterable[Mapping], objective: str, tolerance_pp: float = 0.1) -> dict:
+    """What relaxing the Jm limit buys for ``objective`` (the relaxation study).
+
+    Returns
+    -------
+    dict
+        ``best``: the record with the lowest objective among the finite
+        relaxations; ``reach``: the smallest relaxation whose change of the
+        objective is within ``tolerance_pp`` percentage points of that best
+        change; ``removed``: the record with the Jm constraint removed, or None.
+    """
+    curve = relaxation_curve(records, objective)
+    finite = [r for r in curve if r["relaxation"] is not None]
+    if not finite:
+        raise ValueError(f"no relaxation record minimises {objective!r}")
+    top = min(finite, key=lambda r: r[objective])
+    target = top["improvement"][objective] + tolerance_pp
+    reach = min((r for r in finite if r["improvement"][objective] <= target), key=lambda r: r["relaxation"])
+    removed = next((r for r in curve if r["relaxation"] is None), None)
+    return {"best": top, "reach": reach, "removed": removed}

@@ -1,0 +1,119 @@
+"""Study result files, keyed by everything that determines them.
+
+A study run is stored as ``<results_dir>/<study>/<key>.json``, where the key
+is a hash of the run's inputs (:func:`run_inputs`: study, profile, vehicle,
+road, optimiser method, seed, layouts and the optimiser's fixed settings).
+Runs with other inputs therefore sit side by side and never replace each
+other, and a reader asks for exactly the run it wants. Each file holds a
+header (schema, study, key, inputs) and the records; :func:`read_run`
+checks the header against what was asked, :func:`list_runs` lists what is
+stored. A file whose content would not change is not rewritten, so a
+results directory that is read-only works when everything is cached.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+from ..cache import atomic_write_json, cache_key, read_json, to_jsonable
+from .records import RECORD_SCHEMA
+
+__all__ = ["RunInfo", "run_key", "run_path", "write_run", "read_run", "list_runs"]
+
+
+def run_key(inputs: Mapping[str, Any]) -> str:
+    """Key of a run: hash of its inputs and :data:`~iwmlib.studies.records.RECORD_SCHEMA`."""
+    return cache_key({"schema": RECORD_SCHEMA, **inputs})
+
+
+def run_path(results_dir: str | os.PathLike, study: str, key: str) -> Path:
+    """File of a run: ``<results_dir>/<study>/<key>.json``."""
+    return Path(results_dir) / study / f"{key}.json"
+
+
+def _content(study: str, inputs: Mapping[str, Any], records: Sequence[Mapping]) -> dict:
+    return {
+        "schema": RECORD_SCHEMA,
+        "study": study,
+        "key": run_key(inputs),
+        "inputs": to_jsonable(dict(inputs)),
+        "records": to_jsonable(list(records)),
+    }
+
+
+def write_run(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, Any], records: Sequence[Mapping]) -> Path:
+    """Store a run's records (atomically; not at all if the stored file is already the same).
+
+    Returns
+    -------
+    Path
+        The run's file.
+    """
+    content = _content(study, inputs, records)
+    path = run_path(results_dir, study, content["key"])
+    if read_json(path) == json.loads(json.dumps(content)):
+        return path
+    return atomic_write_json(path, content)
+
+
+def read_run(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, Any]) -> list[dict] | None:
+    """Records of the run with these inputs, or None if it is not stored (or its header does not match)."""
+    key = run_key(inputs)
+    data = read_json(run_path(results_dir, study, key))
+    if not isinstance(data, dict) or not isinstance(data.get("records"), list):
+        return None
+    expected = {"schema": RECORD_SCHEMA, "study": study, "key": key, "inputs": to_jsonable(dict(inputs))}
+    if any(data.get(name) != value for name, value in json.loads(json.dumps(expected)).items()):
+        return None
+    return data["records"]
+
+
+@dataclass(frozen=True)
+class RunInfo:
+    """A stored run: where it is and what produced it."""
+
+    study: str
+    key: str
+    path: Path
+    inputs: dict
+    records: int
+    modified: float  # POSIX time of the file [s]
+
+    def describe(self) -> str:
+        """One line: study, profile, speed, roughness, method, seed, overrides, records."""
+        i = self.inputs
+        road = i.get("road") or {}
+        speed = road.get("speed", float("nan")) * 3.6
+        overrides = ", ".join(f"{k}={v:g}" for k, v in sorted((i.get("overrides") or {}).items())) or "Table 1"
+        layouts = ",".join(i.get("layouts") or [])
+        return (
+            f"{self.study:<12} {self.key}  {i.get('profile', '?'):<5} V={speed:g} km/h kappa={road.get('kappa', 0):g} "
+            f"{i.get('method', '?')} seed={i.get('seed', '?')} vehicle: {overrides}; layouts {layouts}; {self.records} records"
+        )
+
+
+def list_runs(results_dir: str | os.PathLike) -> list[RunInfo]:
+    """Every stored run under ``results_dir``, by study then time."""
+    found = []
+    root = Path(results_dir)
+    if not root.is_dir():
+        return []
+    for path in sorted(root.glob("*/*.json")):
+        data = read_json(path)
+        if not isinstance(data, dict) or data.get("schema") != RECORD_SCHEMA or path.parent.name == "cache":
+            continue
+        found.append(
+            RunInfo(
+                study=str(data.get("study")),
+                key=str(data.get("key")),
+                path=path,
+                inputs=dict(data.get("inputs") or {}),
+                records=len(data.get("records") or []),
+                modified=path.stat().st_mtime,
+            )
+        )
+    return sorted(found, key=lambda r: (r.study, r.modified))

@@ -1,0 +1,145 @@
+"""Summary rows of each study's best results against the default and the paper.
+
+Each row: ``label``, ``case``, ``index``, ``value`` [SI], ``default`` [SI],
+``change_percent`` [%], ``paper_percent`` [%] (None where the paper gives no
+number) and ``active`` (active constraints).
+"""
+
+from __future__ import annotations
+
+from typing import Mapping, Sequence
+
+from ..paper import PAPER_RESULTS
+from ..quantities import INDICES
+from .records import BUSHES, best_damper, best_pair, best_single, case_label, find_best, relaxation_curve
+
+__all__ = [
+    "summary_row",
+    "summarise_bushes",
+    "summarise_jm_all",
+    "summarise_strut",
+    "summarise_relaxation",
+    "summarise_all",
+    "summarise_sensitivity",
+    "format_summary",
+]
+
+
+def summary_row(label: str, record: Mapping, paper: str | None = None, index: str | None = None) -> dict:
+    """One row for ``record`` (its objective unless ``index``), with the paper's result ``paper``."""
+    index = index or record["objective"]
+    entry = PAPER_RESULTS.get(paper) if paper else None
+    return {
+        "label": label,
+        "case": record.get("case"),
+        "index": index,
+        "value": record[index],
+        "default": record["default"][index],
+        "change_percent": record["improvement"][index],
+        "paper_percent": entry["change_percent"] if entry else None,
+        "active": ",".join(record.get("active_constraints", [])) or "-",
+    }
+
+
+def _maybe(query, *args) -> dict | None:
+    try:
+        return query(*args)
+    except ValueError:
+        return None
+
+
+def summarise_bushes(records: Sequence[Mapping]) -> list[dict]:
+    """Damper bushes (each, both), the best inerter bush alone at G and at Y, the best pair."""
+    rows = []
+    for label, slots, paper in (
+        ("damper G", ("stator_bush",), "bushes.damper_single"),
+        ("damper Y", ("rotor_bush",), "bushes.damper_single"),
+        ("damper G+Y", BUSHES, "bushes.damper_both"),
+    ):
+        rec = _maybe(best_damper, records, slots)
+        if rec:
+            rows.append(summary_row(label, rec, paper))
+    for label, slot in (("best inerter G", "stator_bush"), ("best inerter Y", "rotor_bush")):
+        rec = _maybe(best_single, records, slot)
+        if rec:
+            rows.append(summary_row(label, rec, "bushes.inerter_single"))
+    rec = _maybe(best_pair, records)
+    if rec:
+        rows.append(summary_row("best bush pair", rec, "bushes.inerter_best"))
+    return rows
+
+
+def summarise_jm_all(records: Sequence[Mapping]) -> list[dict]:
+    """The best all-parameter design for Jm."""
+    rec = find_best(records, objective="Jm")
+    return [summary_row("all parameters", rec, "jm_all.best")] if rec else []
+
+
+def summarise_strut(records: Sequence[Mapping]) -> list[dict]:
+    """The damper strut and the best strut layout, for J1 and for J3."""
+    rows = []
+    for objective in ("J1", "J3"):
+        rec = find_best(records, objective=objective, where={"case": case_label({"strut": "I-1"})})
+        if rec:
+            rows.append(summary_row(f"damper strut, {objective}", rec, "strut.damper"))
+        rec = find_best(records, objective=objective)
+        if rec:
+            rows.append(summary_row(f"best strut, {objective}", rec, f"strut.{objective}"))
+    return rows
+
+
+def summarise_relaxation(records: Sequence[Mapping]) -> list[dict]:
+    """Every point of the two relaxation curves."""
+    rows = []
+    for objective in ("J1", "J3"):
+        for rec in relaxation_curve(records, objective):
+            relax = rec["relaxation"]
+            label = "removed" if relax is None else f"{100 * relax:.0f} %"
+            paper = f"relaxation.{objective}" if relax is None else None
+            rows.append(summary_row(f"{objective}, Jm limit {label}", rec, paper))
+    return rows
+
+
+def summarise_all(records: Sequence[Mapping]) -> list[dict]:
+    """The best all-parameter design for J1 and for J3."""
+    rows = []
+    for objective in ("J1", "J3"):
+        rec = find_best(records, objective=objective)
+        if rec:
+            rows.append(summary_row(f"all parameters, {objective}", rec, f"all.{objective}"))
+    return rows
+
+
+def summarise_sensitivity(records: Sequence[Mapping]) -> list[dict]:
+    """The worst case of each sensitivity grid."""
+    rows = []
+    for rec in records:
+        entry = PAPER_RESULTS.get(f"sensitivity.{rec['case']}")
+        rows.append(
+            {
+                "label": f"{rec['case']} worst of +-{100 * (rec['factors'][-1] - 1):.0f} %",
+                "case": rec["source_case"],
+                "index": rec["index"],
+                "value": rec["worst"],
+                "default": rec["default"],
+                "change_percent": rec["improvement_vs_default_percent"],
+                "paper_percent": entry["change_percent"] if entry else None,
+                "active": f"{rec['worst_change_percent']:+.2f} % vs optimum",
+            }
+        )
+    return rows
+
+
+def format_summary(rows: Sequence[Mapping]) -> str:
+    """Summary rows as a fixed-width text table (display units, ASCII)."""
+    lines = [
+        f"{'result':<30} {'layouts':<28} {'index':<5} {'value':>11} {'default':>11} {'change':>9} {'paper':>8}  active"
+    ]
+    for row in rows:
+        quantity = INDICES[row["index"]]
+        paper = "" if row["paper_percent"] is None else f"{row['paper_percent']:+.1f}%"
+        lines.append(
+            f"{row['label']:<30} {row['case'] or '':<28} {row['index']:<5} {quantity.display(row['value']):>11.5g} "
+            f"{quantity.display(row['default']):>11.5g} {row['change_percent']:>+8.2f}% {paper:>8}  {row['active']}"
+        )
+    return "\n".join(lines)
