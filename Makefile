@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 PYTEST_ARGS ?=
 BOOK_CMD    ?= $(BIN)/iwm reproduce --profile full
 
-.PHONY: all venv test book bench bench-studies clean
+.PHONY: all venv test lint book bench bench-studies clean
 
 all: test book
 
@@ -25,6 +25,10 @@ $(STAMP): requirements.txt pyproject.toml
 
 test: $(STAMP)
 	$(BIN)/python -m pytest $(PYTEST_ARGS)
+
+lint: $(STAMP)
+	$(BIN)/ruff check iwmlib tests benchmarks
+	$(BIN)/ruff format --check iwmlib tests benchmarks
 
 book: $(STAMP)
 	$(BOOK_CMD)

@@ -24,7 +24,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from iwmlib.studies import PROFILES, STUDIES, format_summary, run_study  # noqa: E402
+from iwmlib.studies import PROFILES, STUDIES, format_summary, run_study, summarise  # noqa: E402
 
 
 def _cached_keys(results_dir: Path) -> set[str]:
@@ -50,7 +50,9 @@ def main(argv=None) -> int:
         for name in names:
             before = _cached_keys(results_dir)
             t0 = time.perf_counter()
-            records = run_study(name, args.profile, method=args.method, n_jobs=args.jobs, results_dir=results_dir, progress=False)
+            records = run_study(
+                name, args.profile, method=args.method, n_jobs=args.jobs, results_dir=results_dir, progress=False
+            )
             wall = time.perf_counter() - t0
             new = _cached_keys(results_dir) - before
             computed = {}
@@ -69,7 +71,7 @@ def main(argv=None) -> int:
                 "evaluations_per_optimiser_s": round(evaluations / cpu) if cpu else None,
             }
             if args.summary:
-                print(f"== {name}\n{format_summary(name, records)}", file=sys.stderr, flush=True)
+                print(f"== {name}\n{format_summary(summarise(name, records))}", file=sys.stderr, flush=True)
         total = time.perf_counter() - started
         evaluations = sum(s["evaluations"] for s in report["studies"].values())
         report.update(

@@ -24,8 +24,8 @@ import math
 import sys
 import time
 import warnings
+from collections.abc import Iterator, Sequence
 from pathlib import Path
-from typing import Iterator, Sequence
 
 from .indices import evaluate
 from .model import MODELS, Design, build_model
@@ -160,19 +160,31 @@ def _setup_indices(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("indices", help="evaluate J1, J3 and Jm of one design", description="Evaluate one design.")
     _add_vehicle_options(p)
     p.add_argument(
-        "--strut", default="I-1:c=5000", metavar="SPEC", action=_Once,
+        "--strut",
+        default="I-1:c=5000",
+        metavar="SPEC",
+        action=_Once,
         help="strut network H, LAYOUT:k=..,c=..,b=.. (default I-1:c=5000)",
     )
     p.add_argument(
-        "--stator-bush", default="I-1:c=1000", metavar="SPEC", action=_Once,
+        "--stator-bush",
+        default="I-1:c=1000",
+        metavar="SPEC",
+        action=_Once,
         help="stator bush network G (default I-1:c=1000)",
     )
     p.add_argument(
-        "--rotor-bush", default="I-1:c=1000", metavar="SPEC", action=_Once,
+        "--rotor-bush",
+        default="I-1:c=1000",
+        metavar="SPEC",
+        action=_Once,
         help="rotor bush network Y (default I-1:c=1000)",
     )
     p.add_argument(
-        "--method", choices=("polynomial", "state-space"), default="polynomial", action=_Once,
+        "--method",
+        choices=("polynomial", "state-space"),
+        default="polynomial",
+        action=_Once,
         help="evaluation route (default polynomial)",
     )
     p.add_argument("--json", action="store_true", help='print {"J1": .., "J3": .., "Jm": ..} in SI units (Jm in m)')
@@ -273,10 +285,15 @@ def _setup_results(sub: argparse._SubParsersAction) -> None:
 def _cmd_reproduce(args: argparse.Namespace) -> int:
     from .book.chapters import project_root
     from .book.parameters import parse_parameter
-    from .book.pipeline import BookBuildFailed, ChapterFailed, InputError, reproduce
+    from .book.pipeline import InputError, reproduce
 
+    parameters = {}
     with _as_usage_error():
-        parameters = dict(parse_parameter(item) for item in args.parameter)
+        for item in args.parameter:
+            key, value = parse_parameter(item)
+            if key in parameters:
+                raise UsageError(f"parameter {key!r} is given twice")
+            parameters[key] = value
         root = project_root()
     args._results_dir = args.results_dir or root / "results"
     try:
@@ -305,7 +322,9 @@ def _setup_reproduce(sub: argparse._SubParsersAction) -> None:
         help="run the notebooks (papermill) and build the book",
         description="Run the book's notebooks with papermill in dependency order and build the book with Jupyter Book.",
     )
-    p.add_argument("--profile", choices=PROFILES, default="full", action=_Once, help="optimisation profile (default full)")
+    p.add_argument(
+        "--profile", choices=PROFILES, default="full", action=_Once, help="optimisation profile (default full)"
+    )
     p.add_argument(
         "--only",
         action="append",

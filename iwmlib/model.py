@@ -42,7 +42,6 @@ __all__ = [
 ]
 
 
-
 @dataclass(frozen=True)
 class Link:
     """A connection between two masses.
@@ -243,7 +242,7 @@ class Design:
             raise KeyError(slot)
         return getattr(self, slot)
 
-    def replace(self, **absorbers: Absorber) -> "Design":
+    def replace(self, **absorbers: Absorber) -> Design:
         """Copy with some absorbers replaced (keyword: slot name)."""
         unknown = sorted(set(absorbers) - set(SLOTS))
         if unknown:

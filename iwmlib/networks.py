@@ -29,8 +29,8 @@ where ‖ is "in parallel with" and – is "in series with".
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Mapping, Union
 
 import numpy as np
 
@@ -88,7 +88,7 @@ class Series:
 
     children: tuple
 
-    def __init__(self, *children: "Network") -> None:
+    def __init__(self, *children: Network) -> None:
         if len(children) < 2:
             raise ValueError("a series connection needs at least two sub-networks")
         object.__setattr__(self, "children", tuple(children))
@@ -100,13 +100,13 @@ class Parallel:
 
     children: tuple
 
-    def __init__(self, *children: "Network") -> None:
+    def __init__(self, *children: Network) -> None:
         if len(children) < 2:
             raise ValueError("a parallel connection needs at least two sub-networks")
         object.__setattr__(self, "children", tuple(children))
 
 
-Network = Union[Spring, Damper, Inerter, Series, Parallel]
+Network = Spring | Damper | Inerter | Series | Parallel
 _ELEMENTS = (Spring, Damper, Inerter)
 
 k, c, b = Spring(), Damper(), Inerter()
@@ -322,7 +322,9 @@ class Absorber:
     def __post_init__(self) -> None:
         _check_tree(self.tree)
         if self.name in LAYOUTS and self.tree != LAYOUTS[self.name]:
-            raise ValueError(f"the tree given does not have the topology of layout {self.name} ({LAYOUT_DESCRIPTIONS[self.name]})")
+            raise ValueError(
+                f"the tree given does not have the topology of layout {self.name} ({LAYOUT_DESCRIPTIONS[self.name]})"
+            )
         object.__setattr__(self, "values", _validated_values(self.name, self.tree, self.values))
 
     def admittance(self, s: object) -> np.ndarray:
@@ -405,7 +407,6 @@ def absorber(layout_name: str, **values: object) -> Absorber:
     return Absorber(layout_name, tree, values)
 
 
-
 def parse_absorber_spec(spec: str) -> Absorber:
     """Parse ``"LAYOUT:k=...,c=...,b=..."`` into an :class:`Absorber`.
 
@@ -430,4 +431,3 @@ def parse_absorber_spec(spec: str) -> Absorber:
         except ValueError:
             raise ValueError(f"value of {sym.strip()!r} in {spec!r} is not a number: {text!r}") from None
     return absorber(name, **values)
-

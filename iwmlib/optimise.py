@@ -41,8 +41,9 @@ from __future__ import annotations
 import math
 import time
 import warnings
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import scipy.optimize
@@ -198,7 +199,7 @@ class Budget:
             object.__setattr__(self, name, _positive_int(name, getattr(self, name)))
 
     @classmethod
-    def default(cls, method: str) -> "Budget":
+    def default(cls, method: str) -> Budget:
         """The default budget of ``method``."""
         _check_method(method)
         return DEFAULT_BUDGETS[method]
@@ -463,7 +464,9 @@ def _check_start_points(problem: Problem, points: Iterable[Mapping[str, float]] 
         out = {}
         for name, value in point.items():
             if name not in problem.variables:
-                raise ValueError(f"start point names {name!r}, which is not a variable; variables: {', '.join(problem.variables)}")
+                raise ValueError(
+                    f"start point names {name!r}, which is not a variable; variables: {', '.join(problem.variables)}"
+                )
             out[name] = check_positive_finite(name, value)
         if out:
             checked.append(out)

@@ -9,8 +9,8 @@ Technol. 61, 2012) did not survive extraction and could not be recovered.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, fields, replace
-from typing import Mapping
 
 from ._validation import check_in_range
 from .quantities import MASS_RANGE, STIFFNESS_RANGE
@@ -76,7 +76,9 @@ class VehicleParameters:
         for f in fields(self):
             low, high = MASS_RANGE if f.name.startswith("m") else STIFFNESS_RANGE
             unit = "kg" if f.name.startswith("m") else "N/m"
-            value = check_in_range(f.name, getattr(self, f.name), low, high, unit, "the range in which the model is tested")
+            value = check_in_range(
+                f.name, getattr(self, f.name), low, high, unit, "the range in which the model is tested"
+            )
             object.__setattr__(self, f.name, value)
 
     @property
@@ -84,7 +86,7 @@ class VehicleParameters:
         """Total unsprung mass m1 + m31 + m32 + m33 [kg]."""
         return self.m1 + self.m31 + self.m32 + self.m33
 
-    def with_overrides(self, overrides: Mapping[str, float]) -> "VehicleParameters":
+    def with_overrides(self, overrides: Mapping[str, float]) -> VehicleParameters:
         """Return a copy with some fields replaced.
 
         Parameters
@@ -100,9 +102,7 @@ class VehicleParameters:
         known = {f.name for f in fields(self)}
         unknown = sorted(set(overrides) - known)
         if unknown:
-            raise ValueError(
-                f"unknown vehicle parameter {unknown[0]!r}; known: {', '.join(sorted(known))}"
-            )
+            raise ValueError(f"unknown vehicle parameter {unknown[0]!r}; known: {', '.join(sorted(known))}")
         return replace(self, **dict(overrides))
 
     def as_dict(self) -> dict[str, float]:

@@ -61,4 +61,3 @@ def mirror(a: np.ndarray) -> np.ndarray:
     """Coefficients of a(-s)."""
     a = np.asarray(a, dtype=float)
     return a * (-1.0) ** np.arange(a.shape[-1])
-

@@ -8,8 +8,8 @@ symbols with their units, and the paper's default road.
 Values are always stored and computed in SI units; a display unit only
 changes how a number is shown (:meth:`Quantity.display`).
 
->>> INDICES["Jm"].display(2.2648703818e-06)
-2.2648703818
+>>> round(INDICES["Jm"].display(2.2648703818e-06), 6)
+2.26487
 >>> INDICES["Jm"].display_unit
 'µm'
 >>> SLOT_SYMBOLS["rotor_bush"]

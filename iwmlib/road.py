@@ -87,6 +87,7 @@ __all__ = [
     "iso8608_road",
 ]
 
+
 @dataclass(frozen=True)
 class Road:
     """A random road traversed at constant speed (paper Appendix B).
@@ -111,7 +112,7 @@ class Road:
         object.__setattr__(self, "kappa", check_in_range("kappa", self.kappa, *KAPPA_RANGE, "m^3/cycle", why))
 
     @classmethod
-    def from_kmh(cls, speed_kmh: float = DEFAULT_SPEED_KMH, kappa: float = DEFAULT_KAPPA) -> "Road":
+    def from_kmh(cls, speed_kmh: float = DEFAULT_SPEED_KMH, kappa: float = DEFAULT_KAPPA) -> Road:
         """Road at ``speed_kmh`` [km/h] with roughness ``kappa`` [m^3/cycle]."""
         return cls(speed=check_positive_finite("speed_kmh", speed_kmh) * KMH, kappa=kappa)
 
@@ -210,7 +211,7 @@ class RoadProfile:
         object.__setattr__(self, "seed", check_seed(self.seed, allow_none=True))
 
     @classmethod
-    def from_velocity(cls, velocity, fs: float, road: Road | None = None, seed: int | None = None) -> "RoadProfile":
+    def from_velocity(cls, velocity, fs: float, road: Road | None = None, seed: int | None = None) -> RoadProfile:
         """Profile of an arbitrary road velocity sequence.
 
         Parameters
@@ -356,9 +357,7 @@ def iso8608_class(kappa: float) -> str:
     return ISO8608_CLASSES[-1]
 
 
-def iso8608_road(
-    road_class: str, speed: float, duration: float, fs: float, seed: int | None = 0
-) -> RoadProfile:
+def iso8608_road(road_class: str, speed: float, duration: float, fs: float, seed: int | None = 0) -> RoadProfile:
     """Random road of an ISO 8608 class (geometric-mean roughness).
 
     Parameters

@@ -361,14 +361,20 @@ def simulate(
     fs = road_profile.fs
     stable = ss.is_stable()
     if not stable:
-        warnings.warn("the design is not asymptotically stable: its response grows without bound", RuntimeWarning, stacklevel=2)
+        warnings.warn(
+            "the design is not asymptotically stable: its response grows without bound", RuntimeWarning, stacklevel=2
+        )
     Ad, Bd = zoh_discretise(ss, fs)
     modal = _Modal(Ad, Bd) if method != "dlsim" else None
     if method == "modal" and not modal.ok:
         raise ValueError("the modal recursion is ill-conditioned for this design; use method='dlsim' or 'auto'")
     road = road_profile.road
     P = None
-    if road is not None and stable and (check_sampling or (isinstance(initial_state, str) and initial_state == "stationary")):
+    if (
+        road is not None
+        and stable
+        and (check_sampling or (isinstance(initial_state, str) and initial_state == "stationary"))
+    ):
         P = _covariance(Ad, Bd, road_velocity_variance(road, fs), modal)
 
     if isinstance(initial_state, str):

@@ -27,7 +27,8 @@ Riemann-sum error of Eq. 6).
 from __future__ import annotations
 
 import math
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 import scipy.signal
@@ -119,7 +120,9 @@ def welch_psd(
     )
 
 
-def welch_dof(n_samples: int, nperseg: int | None = None, noverlap: int | None = None, window="hann", fs: float | None = None) -> float:
+def welch_dof(
+    n_samples: int, nperseg: int | None = None, noverlap: int | None = None, window="hann", fs: float | None = None
+) -> float:
     """Equivalent degrees of freedom nu of a Welch estimate (0 < f < fs/2).
 
     Percival & Walden (1993), *Spectral Analysis for Physical Applications*,
@@ -168,7 +171,9 @@ def welch_dof(n_samples: int, nperseg: int | None = None, noverlap: int | None =
     return 2.0 * n_blocks / (1.0 + 2.0 * total)
 
 
-def welch_confidence_band(psd, dof: float, level: float = 0.95, *, about: str = "truth") -> tuple[np.ndarray, np.ndarray]:
+def welch_confidence_band(
+    psd, dof: float, level: float = 0.95, *, about: str = "truth"
+) -> tuple[np.ndarray, np.ndarray]:
     """Chi-square band of a Welch estimate with ``dof`` degrees of freedom.
 
     A Welch estimate is distributed as P chi^2_nu / nu about the true PSD P

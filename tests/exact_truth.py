@@ -117,5 +117,7 @@ def indices(params, strut, stator_bush, rotor_bush, speed, kappa):
         for i in range(1571):  # 0, 0.1, ..., 157.0 rad/s
             jw = mpmath.mpc(0, mpmath.mpf(i) / 10)
             total += abs(mpmath.polyval(num, jw) / mpmath.polyval(den, jw)) ** 2
-        out["Jm"] = float(mpmath.sqrt(2 * mpmath.pi * mpmath.mpf(speed) * mpmath.mpf(kappa) * mpmath.mpf("0.1") * total))
+        out["Jm"] = float(
+            mpmath.sqrt(2 * mpmath.pi * mpmath.mpf(speed) * mpmath.mpf(kappa) * mpmath.mpf("0.1") * total)
+        )
     return out

@@ -19,7 +19,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def executed_book() -> tuple[Path, Path, dict]:
     """(book_dir, results_dir, wall times) after running every notebook once, quick profile."""
     from iwmlib.book.pipeline import reproduce
@@ -28,7 +28,9 @@ def executed_book() -> tuple[Path, Path, dict]:
     atexit.register(shutil.rmtree, base, ignore_errors=True)
     book_dir, results = base / "book", base / "results"
     start = time.perf_counter()
-    times = reproduce(profile="quick", build=False, book_dir=book_dir, results_dir=results, root=ROOT, log=lambda *_: None)
+    times = reproduce(
+        profile="quick", build=False, book_dir=book_dir, results_dir=results, root=ROOT, log=lambda *_: None
+    )
     times["total"] = time.perf_counter() - start
     return book_dir, results, times
 
@@ -45,7 +47,7 @@ def glued(nb: dict) -> dict:
             meta = output.get("metadata", {}).get("scrapbook")
             if meta:
                 prefix = meta.get("mime_prefix", "")
-                data = {k[len(prefix):]: v for k, v in output.get("data", {}).items()}
+                data = {k[len(prefix) :]: v for k, v in output.get("data", {}).items()}
                 out[meta["name"]] = data.get("text/plain", data)
     return out
 

@@ -100,8 +100,7 @@ JM_DW = 0.1
 JM_NPOINTS = 1571
 
 #: Layout names understood by :func:`admittance`.
-LAYOUTS = ("I-1", "III-1", "III-2", "III-3", "III-4", "III-5", "III-6",
-           "III-7", "III-8")
+LAYOUTS = ("I-1", "III-1", "III-2", "III-3", "III-4", "III-5", "III-6", "III-7", "III-8")
 
 _MASS_KEYS = ("m1", "m2", "m31", "m32", "m33")
 
@@ -154,19 +153,19 @@ def admittance(layout, s, k=None, c=None, b=None):
         raise ValueError(f"unknown layout {layout!r}")
     k, c, b = _require(layout, k=k, c=c, b=b)
     s2 = s * s
-    if layout == "III-1":   # k || c || b
+    if layout == "III-1":  # k || c || b
         return (b * s2 + c * s + k) / s
-    if layout == "III-2":   # c series (k || b)
+    if layout == "III-2":  # c series (k || b)
         return c * (b * s2 + k) / (b * s2 + c * s + k)
-    if layout == "III-3":   # k series (c || b)
+    if layout == "III-3":  # k series (c || b)
         return k * (b * s + c) / (b * s2 + c * s + k)
-    if layout == "III-4":   # b series (k || c)
+    if layout == "III-4":  # b series (k || c)
         return b * s * (c * s + k) / (b * s2 + c * s + k)
-    if layout == "III-5":   # c || (k series b)
+    if layout == "III-5":  # c || (k series b)
         return (b * c * s2 + b * k * s + c * k) / (b * s2 + k)
-    if layout == "III-6":   # b || (k series c)
+    if layout == "III-6":  # b || (k series c)
         return (b * c * s2 + b * k * s + c * k) / (c * s + k)
-    if layout == "III-7":   # k series c series b
+    if layout == "III-7":  # k series c series b
         return b * c * k * s / (b * c * s2 + b * k * s + c * k)
     # III-8: k || (c series b)
     return (b * c * s2 + b * k * s + c * k) / (s * (b * s + c))
@@ -204,8 +203,7 @@ def default_networks():
         Strut damper 5000 [N s/m], stator-bush damper 1000 [N s/m] and
         rotor-bush damper 1000 [N s/m].
     """
-    return network("I-1", c=5000.0), network("I-1", c=1000.0), \
-        network("I-1", c=1000.0)
+    return network("I-1", c=5000.0), network("I-1", c=1000.0), network("I-1", c=1000.0)
 
 
 # ---------------------------------------------------------------------------
@@ -242,9 +240,9 @@ def dynamic_stiffness(s, params, H, G, Y):
     s = np.asarray(s, dtype=complex)
     p = params
     s2 = s * s
-    zh = s * np.asarray(H(s), dtype=complex) + p["k2"]    # strut
-    zg = s * np.asarray(G(s), dtype=complex) + p["k31"]   # stator bush
-    zy = s * np.asarray(Y(s), dtype=complex) + p["k32"]   # rotor bush
+    zh = s * np.asarray(H(s), dtype=complex) + p["k2"]  # strut
+    zg = s * np.asarray(G(s), dtype=complex) + p["k31"]  # stator bush
+    zy = s * np.asarray(Y(s), dtype=complex) + p["k32"]  # rotor bush
     k1, k41, k42 = p["k1"], p["k41"], p["k42"]
     Z = np.zeros(s.shape + (5, 5), dtype=complex)
     # row x1
@@ -405,17 +403,15 @@ def frequency_responses(w, params, H, G, Y):
     dampers) form (B) evaluated at ``s = 0`` gives exactly the same 0.
     """
     w = np.asarray(w, dtype=float)
-    at_zero = (w == 0.0)
-    s = 1j * np.where(at_zero, 1.0, w)   # dummy s = j at w = 0, reset below
+    at_zero = w == 0.0
+    s = 1j * np.where(at_zero, 1.0, w)  # dummy s = j at w = 0, reset below
     u, T = _solve_mass(s, params, H, G, Y, with_road=True)
     y_b = -(s * s)[..., None] * u
-    use_a = (np.linalg.norm(T, axis=-1) < np.linalg.norm(y_b, axis=-1))
-    s_safe = np.where(use_a, s, 1.0)          # s != 0 wherever use_a
+    use_a = np.linalg.norm(T, axis=-1) < np.linalg.norm(y_b, axis=-1)
+    s_safe = np.where(use_a, s, 1.0)  # s != 0 wherever use_a
     F1 = s * T[..., 1]
-    F3 = np.where(use_a, params["k1"] * (T[..., 0] - 1.0) / s_safe,
-                  -s * params["k1"] * u[..., 0])
-    Fm = np.where(use_a, (T[..., 4] - T[..., 3]) / s_safe,
-                  -s * (u[..., 4] - u[..., 3]))
+    F3 = np.where(use_a, params["k1"] * (T[..., 0] - 1.0) / s_safe, -s * params["k1"] * u[..., 0])
+    Fm = np.where(use_a, (T[..., 4] - T[..., 3]) / s_safe, -s * (u[..., 4] - u[..., 3]))
     F1, F3, Fm = (np.where(at_zero, 0.0, F) for F in (F1, F3, Fm))
     return F1, F3, Fm
 
@@ -423,8 +419,7 @@ def frequency_responses(w, params, H, G, Y):
 # ---------------------------------------------------------------------------
 # H2 norms by quadrature
 # ---------------------------------------------------------------------------
-def h2_norm_squared(fsq, w_lo=1e-3, w_hi=1e7, n_grid=20001, epsrel=1e-12,
-                    limit=200):
+def h2_norm_squared(fsq, w_lo=1e-3, w_hi=1e7, n_grid=20001, epsrel=1e-12, limit=200):
     """Squared H2 norm ``(1/pi) int_0^inf fsq(w) dw`` by adaptive quadrature.
 
     Uses the symmetry ``|F(-jw)| = |F(jw)|`` of a real-coefficient transfer
@@ -462,8 +457,7 @@ def h2_norm_squared(fsq, w_lo=1e-3, w_hi=1e7, n_grid=20001, epsrel=1e-12,
     g = np.asarray(fsq(grid), dtype=float)
     peaks = grid[1:-1][(g[1:-1] > g[:-2]) & (g[1:-1] >= g[2:])]
     ndec = int(round(2 * math.log10(w_hi / w_lo)))
-    edges = np.unique(np.concatenate(
-        [[0.0], np.geomspace(w_lo, w_hi, ndec + 1), peaks]))
+    edges = np.unique(np.concatenate([[0.0], np.geomspace(w_lo, w_hi, ndec + 1), peaks]))
     # absolute tolerance: tiny fraction of a crude (trapezoidal) estimate
     scale = max(float(np.trapezoid(g, grid)), np.finfo(float).tiny)
     epsabs = 1e-14 * scale
@@ -477,19 +471,16 @@ def h2_norm_squared(fsq, w_lo=1e-3, w_hi=1e7, n_grid=20001, epsrel=1e-12,
 
     total, err = 0.0, 0.0
     for a, b in zip(edges[:-1], edges[1:]):
-        val, e = integrate.quad(f_scalar, a, b, epsabs=epsabs,
-                                epsrel=epsrel, limit=limit)
+        val, e = integrate.quad(f_scalar, a, b, epsabs=epsabs, epsrel=epsrel, limit=limit)
         total += val
         err += e
-    val, e = integrate.quad(tail, 0.0, 1.0, epsabs=epsabs, epsrel=epsrel,
-                            limit=limit)
+    val, e = integrate.quad(tail, 0.0, 1.0, epsabs=epsabs, epsrel=epsrel, limit=limit)
     total += val
     err += e
     return total / math.pi, err / math.pi
 
 
-def indices(params, H, G, Y, V=DEFAULT_V, kappa=DEFAULT_KAPPA,
-            return_info=False):
+def indices(params, H, G, Y, V=DEFAULT_V, kappa=DEFAULT_KAPPA, return_info=False):
     """Performance indices J1, J3, Jm and Jm_H2 of the 5-mass model.
 
     Parameters
@@ -517,6 +508,7 @@ def indices(params, H, G, Y, V=DEFAULT_V, kappa=DEFAULT_KAPPA,
         ``relerr_Jm_H2`` of the indices (from ``quad``); only if
         ``return_info``.
     """
+
     def resp(w):
         return frequency_responses(w, params, H, G, Y)
 
@@ -525,13 +517,12 @@ def indices(params, H, G, Y, V=DEFAULT_V, kappa=DEFAULT_KAPPA,
     for name, idx in (("J1", 0), ("J3", 1), ("Jm_H2", 2)):
         n2, e2 = h2_norm_squared(lambda w, idx=idx: np.abs(resp(w)[idx]) ** 2)
         out[name] = gain * math.sqrt(n2)
-        info["relerr_" + name] = 0.5 * e2 / n2   # d(sqrt x)/sqrt x = dx/2x
+        info["relerr_" + name] = 0.5 * e2 / n2  # d(sqrt x)/sqrt x = dx/2x
     # Paper Eq. 6 / A8, one-sided sum exactly as written.  The w = 0 term is
     # the exact limit 0 of (1/s) T (see frequency_responses).
     w = JM_DW * np.arange(JM_NPOINTS)
     Fm = resp(w)[2]
-    out["Jm"] = math.sqrt(2.0 * math.pi * V * kappa * JM_DW
-                          * float(np.sum(np.abs(Fm) ** 2)))
+    out["Jm"] = math.sqrt(2.0 * math.pi * V * kappa * JM_DW * float(np.sum(np.abs(Fm) ** 2)))
     if return_info:
         return out, info
     return out
@@ -566,7 +557,7 @@ def quarter_car_J1(ms, mu, kt, k, c, V, kappa):
     float
         J1 [m/s^2].
     """
-    n2 = (kt * c ** 2 + (ms + mu) * k ** 2) / (2.0 * c * ms ** 2)
+    n2 = (kt * c**2 + (ms + mu) * k**2) / (2.0 * c * ms**2)
     return 2.0 * math.pi * math.sqrt(kappa * V) * math.sqrt(n2)
 
 
@@ -613,8 +604,7 @@ def quarter_car_J1_opt(ms, mu, kt, k, V, kappa):
     float
         J1* [m/s^2].
     """
-    return (2.0 * math.pi * math.sqrt(kappa * V)
-            * math.sqrt(k * math.sqrt(kt * (ms + mu))) / ms)
+    return 2.0 * math.pi * math.sqrt(kappa * V) * math.sqrt(k * math.sqrt(kt * (ms + mu))) / ms
 
 
 def quarter_car_transfer(s, ms, mu, kt, k, c):
@@ -687,6 +677,7 @@ def quarter_car_indices(ms, mu, kt, k, c, V, kappa):
         ``||(1/s) kt (T_{x0->xu} - 1)||_2``; the latter is evaluated as
         ``-s kt u_u`` with ``u = Z^{-1} [mu, ms]`` (no division by s).
     """
+
     def f1(w):
         s = 1j * np.asarray(w, dtype=float)
         T, _ = quarter_car_transfer(s, ms, mu, kt, k, c)
@@ -699,5 +690,4 @@ def quarter_car_indices(ms, mu, kt, k, c, V, kappa):
         return np.abs(s * kt * u[..., 0]) ** 2
 
     gain = 2.0 * math.pi * math.sqrt(kappa * V)
-    return {"J1": gain * math.sqrt(h2_norm_squared(f1)[0]),
-            "J3": gain * math.sqrt(h2_norm_squared(f3)[0])}
+    return {"J1": gain * math.sqrt(h2_norm_squared(f1)[0]), "J3": gain * math.sqrt(h2_norm_squared(f3)[0])}

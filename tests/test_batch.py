@@ -1,12 +1,11 @@
 """The fast batch path against the single-design paths and the reference."""
 
-import math
 import warnings
 
 import numpy as np
 import pytest
-
 import reference_model as ref
+
 from iwmlib import Design, Road, absorber, evaluate, quarter_car_model
 from iwmlib.indices.batch import BatchEvaluator, routh_stable
 from iwmlib.networks import LAYOUTS

@@ -5,19 +5,27 @@ from __future__ import annotations
 import shutil
 
 import pytest
+from notebook_session import executed_book
 
 from iwmlib.book import chapters, pipeline
-from iwmlib.book import parameters as nb_parameters
-from iwmlib.book import run as book_run
-from notebook_session import executed_book
 
 pytestmark = pytest.mark.slow
 
 # what each chapter page must contain: tables (by caption) and figures (by alt text)
 EXPECTED = {
-    "01_model_and_benchmark": ["Table 1. Parameters", "Eq. 7. Indices", "Schematic of the five-mass", "Network diagrams of the absorber layouts",
-                               "Frequency responses of the three models", "reconstructed"],
-    "02_bush_optimisation": ["Table 2. Damper bushes", "Table 3. Inerter-integrated bushes", "Gap deformation in the time domain"],
+    "01_model_and_benchmark": [
+        "Table 1. Parameters",
+        "Eq. 7. Indices",
+        "Schematic of the five-mass",
+        "Network diagrams of the absorber layouts",
+        "Frequency responses of the three models",
+        "reconstructed",
+    ],
+    "02_bush_optimisation": [
+        "Table 2. Damper bushes",
+        "Table 3. Inerter-integrated bushes",
+        "Gap deformation in the time domain",
+    ],
     "03_all_parameters_jm": ["Table 4. All parameters optimised"],
     "04_strut_optimisation": ["Table 5. The strut optimised"],
     "05_jm_relaxation": ["Change of J1 and J3 against the relaxation"],
@@ -51,7 +59,9 @@ def test_chapter_pages_show_their_tables_and_figures(built_book, stem):
     for needle in EXPECTED[stem]:
         assert needle in html, f"{stem}: {needle!r} missing"
     assert "Traceback" not in html
-    assert html.count("<img") >= (1 if stem not in ("03_all_parameters_jm", "04_strut_optimisation", "06_all_parameters_j1_j3") else 0)
+    assert html.count("<img") >= (
+        1 if stem not in ("03_all_parameters_jm", "04_strut_optimisation", "06_all_parameters_j1_j3") else 0
+    )
     assert "Overview" in html and "Summary" in html and "What next" in html
 
 

@@ -22,7 +22,9 @@ def test_json_defaults_reproduce_eq7(capsys):
 
 
 def test_table_output_and_options(capsys):
-    code, out, _ = run(capsys, "indices", "--strut", "III-2:k=2e4,c=3000,b=150", "--speed-kmh", "90", "--param", "m2=400")
+    code, out, _ = run(
+        capsys, "indices", "--strut", "III-2:k=2e4,c=3000,b=150", "--speed-kmh", "90", "--param", "m2=400"
+    )
     assert code == 0 and "III-2" in out and "V = 90 km/h" in out and "J1" in out and "um" in out
 
 
@@ -53,7 +55,9 @@ def test_unstable_design_prints_null_and_exits_1(capsys, monkeypatch):
     import iwmlib.cli as cli
     from iwmlib.indices import Indices
 
-    monkeypatch.setattr(cli, "evaluate", lambda *a, **k: Indices(float("inf"), float("inf"), float("inf"), float("inf")))
+    monkeypatch.setattr(
+        cli, "evaluate", lambda *a, **k: Indices(float("inf"), float("inf"), float("inf"), float("inf"))
+    )
     code, out, _ = run(capsys, "indices", "--json")
     assert code == 1 and json.loads(out) == {"J1": None, "J3": None, "Jm": None}
 

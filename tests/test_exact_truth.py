@@ -4,9 +4,9 @@ The polynomial route must agree to (nearly) the last digit, also on a stiff
 design on which the Lyapunov route loses digits.
 """
 
+import exact_truth
 import pytest
 
-import exact_truth
 from iwmlib import Design, Road, VehicleParameters, absorber, evaluate
 
 CASES = [

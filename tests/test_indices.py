@@ -8,17 +8,16 @@
 """
 
 import math
-import warnings
 
 import numpy as np
 import pytest
+import reference_model as ref
 from scipy.optimize import minimize_scalar
 
-import reference_model as ref
 from iwmlib import Design, Road, VehicleParameters, absorber, evaluate, jm_grid, quarter_car_model
 from iwmlib.model import iwm_model, three_mass_model
+from iwmlib.networks import Inerter, Parallel, Spring
 from iwmlib.realisation import state_space
-from iwmlib.networks import LAYOUTS, Parallel, Spring, Inerter, symbols
 
 PAPER_EQ7 = {"J1": 1.473, "J3": 928.5, "Jm": 2.265e-6}  # paper, printed to 4 s.f.
 RECONSTRUCTED = {"J1": 1.47332, "J3": 928.537, "Jm": 2.26487e-6}  # reference-values.md
@@ -48,12 +47,36 @@ def test_benchmark_agrees_with_reference_implementation(benchmark_indices):
 
 
 DESIGNS = [
-    dict(strut=("III-4", dict(k=3e4, c=4e3, b=200.0)), stator_bush=("III-2", dict(k=1e5, c=800.0, b=30.0)), rotor_bush=("III-5", dict(k=2e5, c=2e3, b=10.0))),
-    dict(strut=("III-3", dict(k=5e5, c=5e3, b=50.0)), stator_bush=("III-7", dict(k=1e7, c=3e3, b=80.0)), rotor_bush=("III-6", dict(k=4e4, c=1500.0, b=5.0))),
-    dict(strut=("III-1", dict(k=0.0, c=4500.0, b=20.0)), stator_bush=("III-8", dict(k=0.0, c=2e3, b=40.0)), rotor_bush=("I-1", dict(c=700.0))),
-    dict(strut=("III-6", dict(k=8e4, c=6e3, b=15.0)), stator_bush=("III-4", dict(k=3e5, c=5e3, b=2.0)), rotor_bush=("III-3", dict(k=1e6, c=900.0, b=60.0))),
-    dict(strut=("III-5", dict(k=2e4, c=3e3, b=300.0)), stator_bush=("III-1", dict(k=2e3, c=500.0, b=1.0)), rotor_bush=("III-8", dict(k=1e3, c=3e3, b=25.0))),
-    dict(strut=("III-7", dict(k=2e5, c=2e4, b=500.0)), stator_bush=("III-3", dict(k=4e4, c=1e3, b=100.0)), rotor_bush=("III-7", dict(k=5e5, c=6e3, b=50.0))),
+    dict(
+        strut=("III-4", dict(k=3e4, c=4e3, b=200.0)),
+        stator_bush=("III-2", dict(k=1e5, c=800.0, b=30.0)),
+        rotor_bush=("III-5", dict(k=2e5, c=2e3, b=10.0)),
+    ),
+    dict(
+        strut=("III-3", dict(k=5e5, c=5e3, b=50.0)),
+        stator_bush=("III-7", dict(k=1e7, c=3e3, b=80.0)),
+        rotor_bush=("III-6", dict(k=4e4, c=1500.0, b=5.0)),
+    ),
+    dict(
+        strut=("III-1", dict(k=0.0, c=4500.0, b=20.0)),
+        stator_bush=("III-8", dict(k=0.0, c=2e3, b=40.0)),
+        rotor_bush=("I-1", dict(c=700.0)),
+    ),
+    dict(
+        strut=("III-6", dict(k=8e4, c=6e3, b=15.0)),
+        stator_bush=("III-4", dict(k=3e5, c=5e3, b=2.0)),
+        rotor_bush=("III-3", dict(k=1e6, c=900.0, b=60.0)),
+    ),
+    dict(
+        strut=("III-5", dict(k=2e4, c=3e3, b=300.0)),
+        stator_bush=("III-1", dict(k=2e3, c=500.0, b=1.0)),
+        rotor_bush=("III-8", dict(k=1e3, c=3e3, b=25.0)),
+    ),
+    dict(
+        strut=("III-7", dict(k=2e5, c=2e4, b=500.0)),
+        stator_bush=("III-3", dict(k=4e4, c=1e3, b=100.0)),
+        rotor_bush=("III-7", dict(k=5e5, c=6e3, b=50.0)),
+    ),
 ]
 
 
@@ -108,9 +131,7 @@ def test_h2_norms_against_dense_frequency_integration():
     design has one at 616 rad/s with damping ratio 8e-5).
     """
     ss = state_space(iwm_model(), _design(DESIGNS[1]))
-    local = [
-        abs(p.imag) + abs(p.real) * np.linspace(-60, 60, 4001) for p in ss.poles() if p.imag > 0
-    ]
+    local = [abs(p.imag) + abs(p.real) * np.linspace(-60, 60, 4001) for p in ss.poles() if p.imag > 0]
     w = np.unique(np.concatenate([[0.0], np.logspace(-4, 8, 240001), *local]))
     w = w[w >= 0]
     g = ss.frequency_response(w)
@@ -144,7 +165,9 @@ def test_quarter_car_closed_form_and_published_values():
     assert res.Jm is None and res.Jm_H2 is None
 
 
-@pytest.mark.parametrize("k, J1_star, J3_min", [(10e3, 0.718504, 427.693), (60e3, 1.759967, 507.985), (120e3, 2.488969, 686.720)])
+@pytest.mark.parametrize(
+    "k, J1_star, J3_min", [(10e3, 0.718504, 427.693), (60e3, 1.759967, 507.985), (120e3, 2.488969, 686.720)]
+)
 def test_quarter_car_optima(k, J1_star, J3_min):
     road = Road(V, KAPPA)
     model = _quarter_car(k)
@@ -155,7 +178,9 @@ def test_quarter_car_optima(k, J1_star, J3_min):
     assert round(res.J1, 6) == J1_star
     j3 = minimize_scalar(
         lambda logc: evaluate(Design(strut=absorber("I-1", c=10**logc)), model, road).J3,
-        bounds=(1, 6), method="bounded", options={"xatol": 1e-9},
+        bounds=(1, 6),
+        method="bounded",
+        options={"xatol": 1e-9},
     )
     assert _sig(j3.fun, 6) == J3_min
 
@@ -174,7 +199,9 @@ def test_any_tree_in_the_model_two_methods_agree():
 
     tree = Series(Parallel(Spring("k1"), Inerter("b1")), Parallel(Damper("c1"), Series(Spring("k2"), Inerter("b2"))))
     strut = Absorber("custom", tree, {"k1": 2e5, "b1": 80.0, "c1": 4e3, "k2": 3e4, "b2": 150.0})
-    two_dampers = Absorber("custom", Parallel(Damper("c1"), Series(Damper("c2"), Spring("k"))), {"c1": 600.0, "c2": 900.0, "k": 2e4})
+    two_dampers = Absorber(
+        "custom", Parallel(Damper("c1"), Series(Damper("c2"), Spring("k"))), {"c1": 600.0, "c2": 900.0, "k": 2e4}
+    )
     design = Design(strut=strut, rotor_bush=two_dampers)
     a = evaluate(design)
     b = evaluate(design, method="state-space")
@@ -183,6 +210,7 @@ def test_any_tree_in_the_model_two_methods_agree():
 
 
 # ---------------------------------------------------------------- edge cases
+
 
 def test_undamped_design_is_inf_with_a_warning():
     tree_only = Parallel(Spring("k"), Inerter("b"))  # a network without damper

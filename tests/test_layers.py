@@ -85,7 +85,9 @@ def test_imports_point_down_only():
 
 def test_no_import_cycle():
     modules = _modules()
-    graph = {m: {t for t in map(lambda n: _resolve(n, modules), _imports(m, p)) if t and t != m} for m, p in modules.items()}
+    graph = {
+        m: {t for t in map(lambda n: _resolve(n, modules), _imports(m, p)) if t and t != m} for m, p in modules.items()
+    }
     state: dict[str, int] = {}
     stack: list[str] = []
 
@@ -94,7 +96,7 @@ def test_no_import_cycle():
         stack.append(node)
         for nxt in sorted(graph.get(node, ())):
             if state.get(nxt) == 1:
-                cycle = stack[stack.index(nxt):] + [nxt]
+                cycle = stack[stack.index(nxt) :] + [nxt]
                 pytest.fail("import cycle: " + " -> ".join(f"iwmlib.{c}" for c in cycle))
             if nxt not in state:
                 visit(nxt)

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
-
 import reference_model as ref
+
 from iwmlib.networks import (
     LAYOUTS,
     PARALLEL_SPRING_LAYOUTS,

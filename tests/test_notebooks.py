@@ -9,14 +9,12 @@ from __future__ import annotations
 
 import json
 import math
-from pathlib import Path
+import re
 
 import pytest
-
-from iwmlib.book import chapters, pipeline
-from iwmlib.book import parameters as nb_parameters
-from iwmlib.book import run as book_run
 from notebook_session import ROOT, errors, executed_book, glued, load
+
+from iwmlib.book import chapters
 
 pytestmark = pytest.mark.slow
 
@@ -48,8 +46,17 @@ def test_notebook_executes_with_quick_parameters(chapter):
 def test_study_notebooks_share_the_results_cache():
     _, results, _ = executed_book()
     for name in ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity"):
-        assert (results / f"{name}.json").is_file(), name
+        assert len(list((results / name).glob("*.json"))) == 1, name  # one run per study: every chapter used the same
     assert any((results / "cache").glob("*.json"))
+
+
+def test_no_chapter_shows_a_path_of_this_machine():
+    book_dir, results, _ = executed_book()
+    for path in sorted((book_dir / "book" / "chapters").glob("*.ipynb")):
+        text = path.read_text(encoding="utf-8")
+        for machine_path in (str(ROOT), str(results), str(book_dir)):
+            # a relative path to a directory outside the project (../../tmp/...) is not absolute
+            assert not re.search(r"(?<!\.\.)" + re.escape(machine_path), text), f"{path.name} shows {machine_path}"
 
 
 def test_quick_run_reproduces_the_benchmark():
@@ -68,8 +75,12 @@ def test_papermill_override_changes_the_result(tmp_path):
 
     out = tmp_path / "01_at_90.ipynb"
     papermill.execute_notebook(
-        str(ROOT / "notebooks" / "01_model_and_benchmark.ipynb"), str(out), parameters={"speed_kmh": 90.0},
-        kernel_name="python3", cwd=str(ROOT), progress_bar=False,
+        str(ROOT / "notebooks" / "01_model_and_benchmark.ipynb"),
+        str(out),
+        parameters={"speed_kmh": 90.0},
+        kernel_name="python3",
+        cwd=str(ROOT),
+        progress_bar=False,
     )
     at_90 = float(glued(load(out))["J1"])
     book_dir, _, _ = executed_book()
@@ -84,9 +95,24 @@ def test_reproduce_only_one_chapter_with_a_parameter(tmp_path):
     from iwmlib.cli import main
 
     book_dir, results, _ = executed_book()
+    before = {p: p.read_bytes() for p in results.rglob("*.json")}
     target = tmp_path / "book"
-    code = main(["reproduce", "--profile", "quick", "--only", "strut", "-p", "speed_kmh=90", "--no-build",
-                 "--book-dir", str(target), "--results-dir", str(results)])
+    code = main(
+        [
+            "reproduce",
+            "--profile",
+            "quick",
+            "--only",
+            "strut",
+            "-p",
+            "speed_kmh=90",
+            "--no-build",
+            "--book-dir",
+            str(target),
+            "--results-dir",
+            str(results),
+        ]
+    )
     assert code == 0
     executed = sorted(p.name for p in (target / "book" / "chapters").glob("*.ipynb"))
     assert executed == ["04_strut_optimisation.ipynb"]
@@ -94,3 +120,5 @@ def test_reproduce_only_one_chapter_with_a_parameter(tmp_path):
     injected = next(c for c in nb["cells"] if "injected-parameters" in c.get("metadata", {}).get("tags", []))
     assert "speed_kmh = 90.0" in "".join(injected["source"])
     assert not errors(nb)
+    assert all(p.read_bytes() == content for p, content in before.items())  # the 60 km/h results are untouched
+    assert len(list((results / "strut").glob("*.json"))) == 2  # the 90 km/h run sits beside them

@@ -2,7 +2,6 @@
 
 import math
 
-import numpy as np
 import pytest
 
 import iwmlib
@@ -21,9 +20,30 @@ QUARTER_CAR = VehicleParameters(
 QUARTER_CAR_ROAD = Road(speed=25.0, kappa=5e-7)
 
 RECORD_KEYS = {
-    "objective", "relaxation", "strut", "stator_bush", "rotor_bush", "J1", "J3", "Jm", "Jm_H2",
-    "method", "evaluations", "wall_time_s", "seed", "slacks", "feasible", "improvement", "limits",
-    "default", "fallback", "active_constraints", "crosscheck_rel_diff", "budget", "variables", "search_best",
+    "objective",
+    "relaxation",
+    "strut",
+    "stator_bush",
+    "rotor_bush",
+    "J1",
+    "J3",
+    "Jm",
+    "Jm_H2",
+    "method",
+    "evaluations",
+    "wall_time_s",
+    "seed",
+    "slacks",
+    "feasible",
+    "improvement",
+    "limits",
+    "default",
+    "fallback",
+    "active_constraints",
+    "crosscheck_rel_diff",
+    "budget",
+    "variables",
+    "search_best",
 }
 
 

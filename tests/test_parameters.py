@@ -2,7 +2,7 @@ import math
 
 import pytest
 
-from iwmlib.parameters import TABLE1_PROVENANCE, PARAMETER_DESCRIPTIONS, VehicleParameters
+from iwmlib.parameters import PARAMETER_DESCRIPTIONS, TABLE1_PROVENANCE, VehicleParameters
 from iwmlib.road import Road
 
 

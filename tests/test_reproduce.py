@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from iwmlib.book import chapters, pipeline
+from iwmlib.book import chapters
 from iwmlib.book import parameters as nb_parameters
 from iwmlib.book import run as book_run
 from iwmlib.cli import main
@@ -40,7 +40,9 @@ def test_source_notebooks_are_clean_and_parameterised(chapter):
     nb = json.loads((NOTEBOOKS / chapter.filename).read_text())
     assert nb["metadata"]["kernelspec"]["name"] == "python3"
     code = [c for c in nb["cells"] if c["cell_type"] == "code"]
-    assert all(not c.get("outputs") and c.get("execution_count") is None for c in code), "commit notebooks without outputs"
+    assert all(not c.get("outputs") and c.get("execution_count") is None for c in code), (
+        "commit notebooks without outputs"
+    )
     tagged = [c for c in code if "parameters" in c.get("metadata", {}).get("tags", [])]
     assert len(tagged) == 1
     declared = nb_parameters.declared_parameters(NOTEBOOKS / chapter.filename)
@@ -48,10 +50,28 @@ def test_source_notebooks_are_clean_and_parameterised(chapter):
         assert declared[name] == default, name
     # the cell after the parameters refuses unknown ones (papermill injects between the two)
     after = code[code.index(tagged[0]) + 1]
-    assert "Run.from_namespace(globals())" in "".join(after["source"])
+    assert "run = setup(globals()" in "".join(after["source"])
     text = json.dumps(nb)
     for section in ("## Overview", "## Prerequisites", "## Summary", "## What next"):
         assert section in text, section
+
+
+def test_notebooks_share_few_lines():
+    """Code lines (not blank, not comments, parameters cells aside) found in five notebooks or more: at most 6."""
+    counts: dict[str, int] = {}
+    for ch in chapters.CHAPTERS:
+        nb = json.loads((NOTEBOOKS / ch.filename).read_text())
+        lines = set()
+        for cell in nb["cells"]:
+            if cell["cell_type"] == "code" and "parameters" not in cell.get("metadata", {}).get("tags", []):
+                source = "".join(cell["source"])
+                lines |= {
+                    line.strip() for line in source.splitlines() if line.strip() and not line.strip().startswith("#")
+                }
+        for line in lines:
+            counts[line] = counts.get(line, 0) + 1
+    shared = sorted(line for line, n in counts.items() if n >= 5)
+    assert len(shared) <= 6, shared
 
 
 def test_resolve_chapters_by_name_number_and_stem():
@@ -88,7 +108,10 @@ def test_validate_parameters_converts_and_refuses():
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["--only", "strut", "-p", "spede_kmh=90"], "unknown parameter 'spede_kmh' for 04_strut_optimisation; parameters: profile, speed_kmh"),
+        (
+            ["--only", "strut", "-p", "spede_kmh=90"],
+            "unknown parameter 'spede_kmh' for 04_strut_optimisation; parameters: profile, speed_kmh",
+        ),
         (["--only", "nope"], "unknown chapter 'nope'"),
         (["-p", "speed_kmh"], "KEY=VALUE"),
         (["--only", "model", "-p", "speed_kmh=fast"], "expects a float"),
@@ -108,7 +131,9 @@ def test_check_parameters_reads_the_injected_cell():
 
     assert nb_parameters.check_parameters(Shell()) == ["speed_kmh"]
     Shell.user_ns["In"][-1] = "# Parameters\nspede_kmh = 90\n"
-    with pytest.raises(ValueError, match="unknown parameter 'spede_kmh'; this notebook's parameters: profile, speed_kmh"):
+    with pytest.raises(
+        ValueError, match="unknown parameter 'spede_kmh'; this notebook's parameters: profile, speed_kmh"
+    ):
         nb_parameters.check_parameters(Shell())
     Shell.user_ns["In"] = ["", "a = 1"]  # run by hand: nothing injected, nothing to check
     assert nb_parameters.check_parameters(Shell()) == []
@@ -125,12 +150,24 @@ def test_run_validates_values(tmp_path):
     assert book_run.Run(results_dir="results").results_dir == ROOT / "results"
 
 
-@pytest.mark.skipif(shutil.which("papermill") is None and not Path(sys.executable).with_name("papermill").exists(),
-                    reason="papermill command not installed")
+@pytest.mark.skipif(
+    shutil.which("papermill") is None and not Path(sys.executable).with_name("papermill").exists(),
+    reason="papermill command not installed",
+)
 def test_plain_papermill_refuses_unknown_parameter(tmp_path):
     exe = Path(sys.executable).with_name("papermill")
-    cmd = [str(exe) if exe.exists() else "papermill", str(NOTEBOOKS / "01_model_and_benchmark.ipynb"), str(tmp_path / "out.ipynb"),
-           "-k", "python3", "-p", "spede_kmh", "90", "--cwd", str(ROOT)]
+    cmd = [
+        str(exe) if exe.exists() else "papermill",
+        str(NOTEBOOKS / "01_model_and_benchmark.ipynb"),
+        str(tmp_path / "out.ipynb"),
+        "-k",
+        "python3",
+        "-p",
+        "spede_kmh",
+        "90",
+        "--cwd",
+        str(ROOT),
+    ]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     assert proc.returncode != 0
     assert "unknown parameter 'spede_kmh'" in proc.stdout + proc.stderr

@@ -49,7 +49,9 @@ def test_velocity_variance_is_4pi2_kappa_V_fs(road, fs):
 def test_displacement_is_exact_integral_of_held_velocity():
     profile = random_road(Road(), duration=2.0, fs=1000.0, seed=1)
     assert profile.displacement[0] == 0.0
-    np.testing.assert_allclose(np.diff(profile.displacement), profile.velocity[:-1] / profile.fs, rtol=1e-10, atol=1e-15)
+    np.testing.assert_allclose(
+        np.diff(profile.displacement), profile.velocity[:-1] / profile.fs, rtol=1e-10, atol=1e-15
+    )
     np.testing.assert_allclose(profile.t, np.arange(2000) / 1000.0)
     assert profile.duration == pytest.approx(2.0)
     np.testing.assert_allclose(profile.distance, Road().speed * profile.t)
@@ -130,7 +132,17 @@ def test_unknown_iso_class_raises(road_class):
 
 @pytest.mark.parametrize(
     "duration, fs",
-    [(0.0, 100.0), (-1.0, 100.0), (math.nan, 100.0), (math.inf, 100.0), (1.0, 0.0), (1.0, -5.0), (1.0, math.inf), (0.01, 100.0), ("x", 100.0)],
+    [
+        (0.0, 100.0),
+        (-1.0, 100.0),
+        (math.nan, 100.0),
+        (math.inf, 100.0),
+        (1.0, 0.0),
+        (1.0, -5.0),
+        (1.0, math.inf),
+        (0.01, 100.0),
+        ("x", 100.0),
+    ],
 )
 def test_bad_duration_or_fs_raise(duration, fs):
     with pytest.raises(ValueError):
@@ -155,6 +167,6 @@ def test_bad_road_and_profile_inputs_raise():
     with pytest.raises(ValueError):
         RoadProfile.from_velocity([1.0, 2.0], 0.0)
     with pytest.raises(ValueError, match="speed"):
-        RoadProfile.from_velocity([1.0, 2.0], 10.0).distance
+        _ = RoadProfile.from_velocity([1.0, 2.0], 10.0).distance
     with pytest.raises(ValueError, match="same length"):
         RoadProfile(t=np.arange(3.0), velocity=np.zeros(3), displacement=np.zeros(2), fs=1.0)

@@ -20,13 +20,12 @@ import warnings
 
 import numpy as np
 import pytest
+from simulation_cases import DESIGNS, FS, INDEX_OF
 
-from iwmlib import Design, Road, absorber, evaluate, iwm_model, quarter_car_model, state_space
+from iwmlib import Road, evaluate, iwm_model, quarter_car_model, state_space
 from iwmlib.road import RoadProfile, random_road
 from iwmlib.simulate import Response, expected_rms, rms, simulate, zoh_discretise
 from iwmlib.spectra import rms_relative_standard_error
-
-from simulation_cases import DESIGNS, FS, INDEX_OF
 
 DURATION = 1200.0
 
@@ -161,7 +160,9 @@ def test_sinusoid_steady_state_is_the_frequency_response(f):
     Gd = ss.C @ np.linalg.solve(np.exp(1j * w * T) * np.eye(len(Ad)) - Ad, Bd)[:, 0]
     m = np.arange(-4000, 4001)
     fm = f + m * FS
-    aliased = (ss.frequency_response(2 * math.pi * fm) * (np.sinc(fm / FS) * np.exp(-1j * math.pi * fm * T))).sum(axis=1)
+    aliased = (ss.frequency_response(2 * math.pi * fm) * (np.sinc(fm / FS) * np.exp(-1j * math.pi * fm * T))).sum(
+        axis=1
+    )
     for i, output in enumerate(ss.outputs):
         (a, b), *_ = np.linalg.lstsq(basis, response.outputs[output][tail], rcond=None)
         fitted = (b + 1j * a) / 0.01  # y = Im(G e^{jwt}) = Im G cos + Re G sin

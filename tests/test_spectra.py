@@ -13,8 +13,9 @@ import math
 import numpy as np
 import pytest
 import scipy.stats
+from simulation_cases import DESIGNS, FS, INDEX_OF
 
-from iwmlib import Design, Road, VehicleParameters, absorber, evaluate, iwm_model, quarter_car_model, state_space
+from iwmlib import Road, VehicleParameters, evaluate, iwm_model, quarter_car_model, state_space
 from iwmlib.road import random_road
 from iwmlib.simulate import expected_rms, simulate
 from iwmlib.spectra import (
@@ -26,9 +27,7 @@ from iwmlib.spectra import (
     welch_psd,
 )
 
-from simulation_cases import DESIGNS, FS, INDEX_OF
-
-trapezoid = getattr(np, "trapezoid", None) or np.trapz  # numpy < 2
+trapezoid = np.trapezoid
 
 
 @pytest.fixture(scope="module")
@@ -184,6 +183,11 @@ def test_welch_psd_of_white_noise_and_validation():
     assert trapezoid(P, f) == pytest.approx(np.var(x), rel=0.01)
     f_default, _ = welch_psd(x, fs)
     assert f_default[1] == pytest.approx(1 / 8)
-    for bad in (dict(x=x, fs=0.0), dict(x=x, fs=fs, nperseg=n + 1), dict(x=x.reshape(2, -1), fs=fs), dict(x=[1.0, np.nan, 2.0], fs=fs)):
+    for bad in (
+        dict(x=x, fs=0.0),
+        dict(x=x, fs=fs, nperseg=n + 1),
+        dict(x=x.reshape(2, -1), fs=fs),
+        dict(x=[1.0, np.nan, 2.0], fs=fs),
+    ):
         with pytest.raises(ValueError):
             welch_psd(**bad)

@@ -34,10 +34,13 @@ def quick(tmp_path_factory):
 
 def test_every_study_writes_its_records(quick):
     results, records = quick
-    assert STUDIES == ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity") and PROFILES == ("quick", "full")
+    assert STUDIES == ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity") and PROFILES == (
+        "quick",
+        "full",
+    )
     for name in STUDIES:
         (path,) = (results / name).glob("*.json")
-        stored = json.loads(path.read_text(), parse_constant=lambda c: pytest.fail(f"{path} has {c}"))
+        stored = json.loads(path.read_text(), parse_constant=lambda c, p=path: pytest.fail(f"{p} has {c}"))
         assert stored["schema"] == "iwm-study-1" and stored["study"] == name and stored["key"] == path.stem
         loaded = stored["records"]
         assert loaded == load_study(name, "quick", results_dir=results, layouts=LAYOUTS) == records[name]
@@ -115,7 +118,9 @@ def test_sensitivity_grids(quick):
     assert [r["case"] for r in recs] == ["strut-J1", "strut-J3", "G-Jm", "Y-Jm"]
     for rec in recs:
         n_c, n_b = len(rec["damping_factors"]), len(rec["inertance_factors"])
-        assert np.shape(rec["grid"]) == (n_c, n_b) and rec["factors"] == pytest.approx(np.linspace(0.8, 1.2, QUICK.grid))
+        assert np.shape(rec["grid"]) == (n_c, n_b) and rec["factors"] == pytest.approx(
+            np.linspace(0.8, 1.2, QUICK.grid)
+        )
         grid = np.array(rec["grid"])
         centre = grid[rec["damping_factors"].index(1.0), rec["inertance_factors"].index(1.0) if n_b > 1 else 0]
         assert centre == pytest.approx(rec["optimum"], rel=1e-9)
@@ -222,7 +227,9 @@ def test_summaries(quick):
     _, records = quick
     for name in STUDIES:
         rows = summarise(name, records[name])
-        assert rows and all({"label", "index", "value", "default", "change_percent", "paper_percent"} <= set(r) for r in rows)
+        assert rows and all(
+            {"label", "index", "value", "default", "change_percent", "paper_percent"} <= set(r) for r in rows
+        )
     assert any(r["paper_percent"] == -82.5 for r in summarise("bushes", records["bushes"]))
 
 

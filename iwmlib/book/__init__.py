@@ -6,7 +6,9 @@ Modules, lowest first: :mod:`~iwmlib.book.tables`, :mod:`~iwmlib.book.plots`,
 :mod:`~iwmlib.book.explorer`, :mod:`~iwmlib.book.pipeline`.
 """
 
+from IPython.display import display
+
 from .chapters import CHAPTERS, Chapter, project_root, resolve_chapters
 from .run import Run, glue, setup
 
-__all__ = ["CHAPTERS", "Chapter", "Run", "glue", "project_root", "resolve_chapters", "setup"]
+__all__ = ["CHAPTERS", "Chapter", "Run", "display", "glue", "project_root", "resolve_chapters", "setup"]

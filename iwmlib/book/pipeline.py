@@ -14,6 +14,7 @@ line naming the declared parameters): papermill itself only warns.
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
@@ -127,11 +128,31 @@ def execute_chapter(
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
+    _relative_papermill_paths(tmp, source, output, root)
     os.chmod(tmp, 0o644)
     os.replace(tmp, output)
     elapsed = time.perf_counter() - start
     log(f"[iwm reproduce] {chapter.stem}: done in {elapsed:.1f} s")
     return elapsed
+
+
+def _relative_papermill_paths(notebook: Path, source: Path, output: Path, root: Path) -> None:
+    """Replace the absolute input and output paths papermill records in a notebook by project-relative ones."""
+    nb = json.loads(notebook.read_text(encoding="utf-8"))
+    meta = nb.get("metadata", {}).get("papermill")
+    if not isinstance(meta, dict):
+        return
+    meta["input_path"] = _shown_path(source, root)
+    meta["output_path"] = _shown_path(output, root) if _inside(output, root) else f"book/chapters/{output.name}"
+    notebook.write_text(json.dumps(nb, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+
+
+def _inside(path: Path, root: Path) -> bool:
+    try:
+        Path(path).resolve().relative_to(root)
+    except ValueError:
+        return False
+    return True
 
 
 def _shown_path(path: Path, root: Path) -> str:

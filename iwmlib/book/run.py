@@ -16,6 +16,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
@@ -215,6 +216,10 @@ def glue(name: str, value: Any, display: bool = False) -> None:
         plt.close(value)
 
 
+def _short_warning(message, category, filename, lineno, line=None) -> str:
+    return f"{category.__name__}: {message}\n"
+
+
 def setup(namespace: Mapping[str, Any], check: bool = True, **extra: Any) -> Run:
     """The one setup call of a chapter: check its parameters, set the figure style, return the :class:`Run`.
 
@@ -241,6 +246,7 @@ def setup(namespace: Mapping[str, Any], check: bool = True, **extra: Any) -> Run
             raise ValueError(f"unknown layout {unknown[0]!r}; known: {', '.join(LAYOUTS)}")
         run.layouts = tuple(layouts) or None
     run.extra.update(extra)
+    warnings.formatwarning = _short_warning  # no file paths of this machine in the chapter
     use_book_style()
     glue("profile_note", run.paper_note)
     return run

@@ -30,8 +30,8 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Mapping
 
 import numpy as np
 
@@ -288,7 +288,7 @@ class BatchEvaluator:
                     f"values given for {unknown[0]!r}, which is not a variable location of this evaluator "
                     f"(variable: {', '.join(self.trees) or 'none'})"
                 )
-            for slot, tree in self.trees.items():
+            for slot in self.trees:
                 if slot not in values:
                     raise ValueError(f"missing values for absorber location {slot!r}")
                 out[slot] = dict(values[slot])
@@ -385,9 +385,7 @@ class BatchEvaluator:
             uncertain |= ~np.isfinite(result[key])
         if uncertain.any():
             self._resolve(np.flatnonzero(uncertain), by_slot, result)
-        return BatchIndices(
-            J1=result["J1"], J3=result["J3"], Jm=result.get("Jm"), Jm_H2=result.get("Jm_H2")
-        )
+        return BatchIndices(J1=result["J1"], J3=result["J3"], Jm=result.get("Jm"), Jm_H2=result.get("Jm_H2"))
 
     def _evaluate_chunk(self, by_slot, count: int) -> dict[str, np.ndarray]:
         """Indices of one chunk; NaN marks a design the fast path leaves open."""

@@ -70,7 +70,9 @@ class Indices:
     J3 : float
         RMS tyre dynamic load [N].
     Jm : float or None
-        Band-limited RMS magnetic gap deformation, Eq. 6 [m]; None for a
+        Magnetic gap deformation, Eq. 6 [m]: the paper's one-sided sum of
+        the gap PSD over 0-25 Hz (the band-limited RMS of the gap is
+        sqrt(2) times this); None for a
         model without a motor (the quarter car).
     Jm_H2 : float or None
         Full-band RMS gap deformation, Eq. A9 [m]; None without a motor.

@@ -20,7 +20,7 @@ def evaluate(
     jm_omega: np.ndarray | None = None,
     method: str = "polynomial",
 ) -> Indices:
-    """Exact indices of one design.
+    """Indices of one design, in closed form (no quadrature).
 
     Parameters
     ----------
@@ -52,7 +52,9 @@ def evaluate(
     road = road or Road()
     batch = [slot for slot in model.slots if design[slot].is_batch]
     if batch:
-        raise ValueError(f"evaluate takes one design, but the {batch[0]} has arrays of values; use iwmlib.indices.batch")
+        raise ValueError(
+            f"evaluate takes one design, but the {batch[0]} has arrays of values; use iwmlib.indices.batch"
+        )
     if method == "state-space":
         return state_space_indices(design, model, road, jm_omega)
     if method != "polynomial":
@@ -60,7 +62,10 @@ def evaluate(
     layouts = {slot: design[slot].tree for slot in model.slots}
     values = {slot: design[slot].values for slot in model.slots}
     res = BatchEvaluator(model, layouts, road, base=design, jm_omega=jm_omega, with_jm_h2=True)(values)
-    optional = (lambda arr: None if arr is None else float(arr[0]))
+
+    def optional(arr):
+        return None if arr is None else float(arr[0])
+
     return Indices(float(res.J1[0]), float(res.J3[0]), optional(res.Jm), optional(res.Jm_H2))
 
 

@@ -17,7 +17,7 @@ exactly zero and can be divided out exactly.
 from __future__ import annotations
 
 from fractions import Fraction
-from functools import lru_cache
+from functools import cache, lru_cache
 from itertools import combinations
 
 import numpy as np
@@ -77,7 +77,7 @@ def determinant(matrix: list[list[Poly]]) -> Poly:
     """Determinant of a small polynomial matrix by Laplace expansion (memoised)."""
     n = len(matrix)
 
-    @lru_cache(maxsize=None)
+    @cache
     def minor(row: int, cols: tuple) -> Poly:
         if row == n:
             return (Fraction(1),)
@@ -113,7 +113,12 @@ def _dynamic_stiffness(model: LumpedModel, unit_slots: tuple) -> list[list[Poly]
     Kx = [[Fraction(0)] * n for _ in range(n)]
     for link in model.links:
         kv = Fraction(link.stiffness)
-        for (r, c_), sign in (((link.a, link.a), 1), ((link.b, link.b), 1), ((link.a, link.b), -1), ((link.b, link.a), -1)):
+        for (r, c_), sign in (
+            ((link.a, link.a), 1),
+            ((link.b, link.b), 1),
+            ((link.a, link.b), -1),
+            ((link.b, link.a), -1),
+        ):
             Kx[r][c_] += sign * kv
     Kx[model.tyre_node][model.tyre_node] += Fraction(model.tyre_stiffness)
     out = []
@@ -250,7 +255,12 @@ def h2_squared_exact(numerators, denominator) -> list[float]:
     rhs = []
     for num in numerators:
         b = ([Fraction(float(c)) for c in num] + [Fraction(0)] * n)[:n]
-        rhs.append([sum((-1) ** (2 * m - i) * b[i] * b[2 * m - i] for i in range(max(0, 2 * m - n + 1), min(n, 2 * m + 1))) for m in range(n)])
+        rhs.append(
+            [
+                sum((-1) ** (2 * m - i) * b[i] * b[2 * m - i] for i in range(max(0, 2 * m - n + 1), min(n, 2 * m + 1)))
+                for m in range(n)
+            ]
+        )
     for col in range(n):  # forward elimination, all right-hand sides at once
         pivot = next(r for r in range(col, n) if M[r][col] != 0)
         M[col], M[pivot] = M[pivot], M[col]

@@ -20,9 +20,7 @@ from .definitions import Indices, jm_from_response, jm_grid, jm_step
 __all__ = ["state_space_indices"]
 
 
-def state_space_indices(
-    design: Design, model: LumpedModel, road: Road, jm_omega: np.ndarray | None = None
-) -> Indices:
+def state_space_indices(design: Design, model: LumpedModel, road: Road, jm_omega: np.ndarray | None = None) -> Indices:
     """Indices by the state-space route (see :func:`evaluate`, ``method="state-space"``)."""
     ss = state_space(model, design)
     with warnings.catch_warnings():

@@ -39,9 +39,9 @@ one, and a summary function).
 from __future__ import annotations
 
 import os
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 
@@ -85,12 +85,25 @@ def _study_bushes(ctx: Context) -> list[dict]:
     for group, slots in ((GROUP_DAMPER, ("stator_bush",)), (GROUP_DAMPER, ("rotor_bush",)), (GROUP_DAMPER, BUSHES)):
         lay = {slot: "I-1" for slot in slots}
         problem = ctx.problem("Jm", lay)
-        full.append(ctx.task({"case": case_label(lay), "group": group, "stage": STAGE_FULL}, problem, ctx.profile.budget, [start_point(problem, [default])]))
+        full.append(
+            ctx.task(
+                {"case": case_label(lay), "group": group, "stage": STAGE_FULL},
+                problem,
+                ctx.profile.budget,
+                [start_point(problem, [default])],
+            )
+        )
     for slot in BUSHES:
         for name in layouts:
             if name != "I-1":
                 lay = {slot: name}
-                full.append(ctx.task({"case": case_label(lay), "group": GROUP_SINGLE, "stage": STAGE_FULL}, ctx.problem("Jm", lay), ctx.profile.budget))
+                full.append(
+                    ctx.task(
+                        {"case": case_label(lay), "group": GROUP_SINGLE, "stage": STAGE_FULL},
+                        ctx.problem("Jm", lay),
+                        ctx.profile.budget,
+                    )
+                )
     records = ctx.run(full, "damper and single bushes")
     by_case = {rec["case"]: rec for rec in records}
     specs = []
@@ -100,7 +113,11 @@ def _study_bushes(ctx: Context) -> list[dict]:
                 continue  # the damper pair above
             lay = {"stator_bush": g, "rotor_bush": y}
             problem = ctx.problem("Jm", lay)
-            singles = [by_case.get(case_label({"stator_bush": g})), by_case.get(case_label({"rotor_bush": y})), by_case.get(case_label({slot: "I-1" for slot in BUSHES}))]
+            singles = [
+                by_case.get(case_label({"stator_bush": g})),
+                by_case.get(case_label({"rotor_bush": y})),
+                by_case.get(case_label({slot: "I-1" for slot in BUSHES})),
+            ]
             specs.append(({"case": case_label(lay), "group": GROUP_PAIR}, problem, [start_point(problem, singles)]))
     return records + staged(ctx, specs, ctx.profile.pair_stages)
 
@@ -111,7 +128,11 @@ def _study_jm_all(ctx: Context) -> list[dict]:
     tasks = []
     for rank, pair in enumerate(pairs, start=1):
         for strut in ctx.layouts:
-            lay = {"strut": strut, "stator_bush": pair["stator_bush"]["layout"], "rotor_bush": pair["rotor_bush"]["layout"]}
+            lay = {
+                "strut": strut,
+                "stator_bush": pair["stator_bush"]["layout"],
+                "rotor_bush": pair["rotor_bush"]["layout"],
+            }
             problem = ctx.problem("Jm", lay)
             labels = {"case": case_label(lay), "group": pair_rank_group(rank), "stage": STAGE_FULL}
             tasks.append(ctx.task(labels, problem, ctx.profile.budget, [start_point(problem, [pair, default])]))
@@ -155,7 +176,9 @@ def _study_all(ctx: Context) -> list[dict]:
                     lay = {"strut": h, "stator_bush": g, "rotor_bush": y}
                     problem = ctx.problem(objective, lay)
                     sources = [strut_best.get((objective, h)), pair_best.get((g, y)), default]
-                    specs.append(({"case": case_label(lay), "group": GROUP_ALL}, problem, [start_point(problem, sources)]))
+                    specs.append(
+                        ({"case": case_label(lay), "group": GROUP_ALL}, problem, [start_point(problem, sources)])
+                    )
     return staged(ctx, specs, ctx.profile.all_stages)
 
 
@@ -421,6 +444,9 @@ def run_study(
         computed or stored.
     """
     ctx = _context(name, profile, params, road, method, seed, n_jobs, results_dir, progress, layouts)
+    ctx.results_dir.mkdir(
+        parents=True, exist_ok=True
+    )  # a path that cannot be a directory fails here, not after the work
     records = CATALOGUE[name].run(ctx)
     ctx.report_recomputed()
     write_run(ctx.results_dir, name, run_inputs(ctx), records)

@@ -15,9 +15,10 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any
 
 from ..cache import JsonCache, cache_key
 from ..indices import evaluate
@@ -40,6 +41,22 @@ __all__ = ["Task", "Context", "CacheMismatchWarning", "cache_problem", "staged",
 
 #: Relative tolerance of the check that a cached record's indices are those of its design.
 CACHE_RTOL = 1e-9
+
+
+#: Cache entries verified in this process: key -> (path, mtime [ns], size [bytes]) of the file then.
+_VERIFIED: dict[str, tuple[str, int, int]] = {}
+
+
+_DEFAULTS: dict[str, dict[str, float]] = {}
+
+
+def _default_indices(problem: Problem) -> dict[str, float]:
+    """Indices J1, J3, Jm of a problem's base design [SI] (computed once per vehicle, road and base)."""
+    key = cache_key([problem.base.as_record(), problem.params.as_dict(), [problem.road.speed, problem.road.kappa]])
+    if key not in _DEFAULTS:
+        values = evaluate(problem.base, iwm_model(problem.params), problem.road).as_dict()
+        _DEFAULTS[key] = {name: value for name, value in values.items() if name in ("J1", "J3", "Jm")}
+    return _DEFAULTS[key]
 
 
 class CacheMismatchWarning(UserWarning):
@@ -122,9 +139,13 @@ def cache_problem(record: Any, task: Task, key: str, default: Mapping[str, float
         design = design_from_record(record)
     except (KeyError, TypeError, ValueError) as exc:
         return f"its design cannot be read ({exc})"
-    for slot, layout in problem.layouts.items():
-        if design[slot].name != layout:
-            return f"its {slot} is not a {layout}"
+    if record.get("fallback") == "default":  # no candidate held the constraints: the default design is reported
+        if design.as_record() != Design().as_record():
+            return "it reports the default design but holds another"
+    else:
+        for slot, layout in problem.layouts.items():
+            if design[slot].name != layout:
+                return f"its {slot} is not a {layout}"
     indices = evaluate(design, iwm_model(problem.params), problem.road).as_dict()
     for name, value in indices.items():
         if value is not None and not _close(record.get(name), value):
@@ -199,18 +220,24 @@ class Context:
         points = tuple(dict(p) for p in start_points if p)
         return Task(labels, problem, self.method, budget, self.seed, points)
 
-    def _default_indices(self, problem: Problem) -> dict[str, float]:
-        values = evaluate(problem.base, iwm_model(problem.params), problem.road).as_dict()
-        return {name: value for name, value in values.items() if name in ("J1", "J3", "Jm")}
-
     def _checked(self, task: Task, key: str) -> dict | None:
+        """The cached record of ``task`` if it passes :func:`cache_problem`, else None."""
+        path = self.cache.path(key)
+        try:
+            stat = path.stat()
+        except FileNotFoundError:
+            return None
         record = self.cache.get(key)
         if record is None:
             return None
-        reason = cache_problem(record, task, key, self._default_indices(task.problem))
-        if reason is None:
+        stamp = (str(path), stat.st_mtime_ns, stat.st_size)
+        if _VERIFIED.get(key) == stamp:  # verified before in this process, and the file is unchanged
             return record
-        self.recomputed.append((self.cache.path(key), reason))
+        reason = cache_problem(record, task, key, _default_indices(task.problem))
+        if reason is None:
+            _VERIFIED[key] = stamp
+            return record
+        self.recomputed.append((path, reason))
         return None
 
     def run(self, tasks: Sequence[Task], stage: str) -> list[dict]:
@@ -315,4 +342,3 @@ def staged(ctx: Context, specs: Sequence[tuple[dict, Problem, list]], stages: Se
         previous = ctx.run(tasks, stage.name)
         records += previous
     return records
-

@@ -115,8 +115,13 @@ PROFILE_SETTINGS: dict[str, Profile] = {
         all_stages=(
             Stage(STAGE_SCREEN, Budget(population=3, generations=8, local_evaluations=600, local_starts=2)),
             # J3 of the best strut with any bush pair screens within ~0.2 %: keep that whole band
-            Stage(STAGE_SHORTLIST, Budget(population=8, generations=60, local_evaluations=3000, local_starts=2),
-                  keep=8, tolerance=0.005, cap=96),
+            Stage(
+                STAGE_SHORTLIST,
+                Budget(population=8, generations=60, local_evaluations=3000, local_starts=2),
+                keep=8,
+                tolerance=0.005,
+                cap=96,
+            ),
             Stage(STAGE_REFINE, _FULL_BUDGET, keep=8),
         ),
         relaxations=tuple(round(0.05 * i, 2) for i in range(21)) + (None,),

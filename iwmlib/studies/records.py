@@ -11,7 +11,8 @@ without iwmlib.
 
 from __future__ import annotations
 
-from typing import Any, Callable, Iterable, Mapping, Sequence, TypedDict
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from typing import Any, TypedDict
 
 from ..quantities import SLOT_SYMBOLS, SLOTS
 
@@ -241,9 +242,7 @@ def find_best(records: Iterable[Mapping], **kwargs) -> dict | None:
 def best_damper(records: Iterable[Mapping], slots: Sequence[str]) -> dict:
     """Best Jm record of the damper bushes at exactly ``slots`` (the bush study)."""
     wanted = [slot for slot in SLOTS if slot in slots]
-    return best(
-        records, "Jm", lambda r: r.get("group") == GROUP_DAMPER and optimised_slots(r) == wanted
-    )
+    return best(records, "Jm", lambda r: r.get("group") == GROUP_DAMPER and optimised_slots(r) == wanted)
 
 
 def best_single(records: Iterable[Mapping], slot: str) -> dict:

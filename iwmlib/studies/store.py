@@ -15,9 +15,10 @@ from __future__ import annotations
 
 import json
 import os
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from ..cache import atomic_write_json, cache_key, read_json, to_jsonable
 from .records import RECORD_SCHEMA
@@ -45,7 +46,9 @@ def _content(study: str, inputs: Mapping[str, Any], records: Sequence[Mapping]) 
     }
 
 
-def write_run(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, Any], records: Sequence[Mapping]) -> Path:
+def write_run(
+    results_dir: str | os.PathLike, study: str, inputs: Mapping[str, Any], records: Sequence[Mapping]
+) -> Path:
     """Store a run's records (atomically; not at all if the stored file is already the same).
 
     Returns
@@ -92,7 +95,8 @@ class RunInfo:
         layouts = ",".join(i.get("layouts") or [])
         return (
             f"{self.study:<12} {self.key}  {i.get('profile', '?'):<5} V={speed:g} km/h kappa={road.get('kappa', 0):g} "
-            f"{i.get('method', '?')} seed={i.get('seed', '?')} vehicle: {overrides}; layouts {layouts}; {self.records} records"
+            f"{i.get('method', '?')} seed={i.get('seed', '?')} vehicle: {overrides}; layouts {layouts}; "
+            f"{self.records} records"
         )
 
 

@@ -7,7 +7,7 @@ number) and ``active`` (active constraints).
 
 from __future__ import annotations
 
-from typing import Mapping, Sequence
+from collections.abc import Mapping, Sequence
 
 from ..paper import PAPER_RESULTS
 from ..quantities import INDICES
