@@ -15,6 +15,7 @@ parts:
       - file: book/chapters/07_sensitivity
       - file: book/chapters/08_road_simulation
       - file: book/chapters/09_explorer
+      - file: book/live-explorer
   - caption: About the results
     chapters:
       - file: book/reproducibility

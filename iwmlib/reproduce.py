@@ -567,7 +567,14 @@ def execute_chapter(
 
 
 def build_book(book_dir: Path, log=print) -> None:
-    """``jupyter-book build -W -n --keep-going`` in ``book_dir`` (no execution)."""
+    """``jupyter-book build -W -n --keep-going`` in ``book_dir`` (no execution).
+
+    The data and script bundle of the live explorer page are written into the
+    book's static files first (:func:`iwmlib.live_explorer.export_explorer`).
+    """
+    from .live_explorer import export_explorer
+
+    export_explorer(book_dir / "book" / "_static" / "live-explorer" / "generated" / "explorer-data.json")
     exe = Path(sys.executable).with_name("jupyter-book")
     command = [str(exe) if exe.exists() else (shutil.which("jupyter-book") or "jupyter-book")]
     command += ["build", "-W", "-n", "--keep-going", str(book_dir)]
