@@ -12,13 +12,15 @@ from __future__ import annotations
 import json
 import math
 import os
+import shutil
 import statistics
+import subprocess
 import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
-from live_explorer_site import CHROMIUM, CHROMIUM_ARGS, Server, block_remote, build_site, read_indices
+from live_explorer_site import CHROMIUM, CHROMIUM_ARGS, ROOT, Server, block_remote, build_site, read_indices
 
 import iwmlib as iwm
 from iwmlib.batch import BatchEvaluator
@@ -173,6 +175,15 @@ def test_export_follows_the_vehicle_parameters():
     heavy = explorer_data(iwm.VehicleParameters(m2=500.0))
     assert heavy["vehicle"]["m2"] == 500.0
     assert heavy["benchmark"]["J1"] != explorer_data()["benchmark"]["J1"]
+
+
+def test_javascript_unit_tests_pass_in_node():
+    """tests/js/*.test.mjs: the ES modules themselves (node's test runner)."""
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("node is not installed")
+    proc = subprocess.run([node, "--test", "tests/js/"], cwd=ROOT, capture_output=True, text=True, timeout=120, check=False)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
 
 
 # ---------------------------------------------------------------- the page against iwmlib

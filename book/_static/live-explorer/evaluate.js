@@ -242,12 +242,13 @@ export function createEvaluator(data) {
   const xs = [];
   for (let i = 0; i < jm.count; i++) {
     const omega = jm.omega_min + jm.step * i;
-    xs.push((omega / omegaRef) ** 2);
+    const r = omega / omegaRef;
+    xs.push(r * r);
   }
   const sqrtX = xs.map(Math.sqrt);
   const vander = new Map();
   function vandermonde(terms) {
-    if (!vander.has(terms)) vander.set(terms, Array.from({ length: terms }, (_, i) => xs.map((x) => x ** i)));
+    if (!vander.has(terms)) vander.set(terms, Array.from({ length: terms }, (_, i) => Float64Array.from(xs, (x) => x ** i)));
     return vander.get(terms);
   }
 

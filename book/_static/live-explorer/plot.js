@@ -79,7 +79,7 @@ export function createLogLogPlot(container, opts) {
         else pen = false;
       });
       const p = paths[i];
-      p.setAttribute("d", d);
+      if (p.getAttribute("d") !== d) p.setAttribute("d", d); // the default design's curve does not change
       p.setAttribute("stroke", c.color);
       p.setAttribute("stroke-width", c.dashed ? "1.4" : "1.8");
       if (c.dashed) p.setAttribute("stroke-dasharray", "5 3"); else p.removeAttribute("stroke-dasharray");
