@@ -136,7 +136,7 @@ export function mountExplorer(root, data, search = "") {
   }
   root.append(plotsBox);
   root.append(el("p", { class: "iwm-lx-legend" }, "solid: this design; dashed: default design; grey band: above 25 Hz, outside the Jm sum."));
-  const timing = el("p", { class: "iwm-lx-timing" });
+  const timing = el("span", { class: "iwm-lx-timing" });
   const link = el("a", { class: "iwm-lx-link", href: "" }, "link to this design");
   root.append(el("p", { class: "iwm-lx-footer" }, link, " · ", timing));
 
