@@ -194,7 +194,7 @@ def test_random_designs_agree_with_iwmlib_from_file_url(site, page):
     assert {lay for d in designs for lay, _ in d.values()} == set(LAYOUTS)
     for slot in SLOTS:
         assert {d[slot][0] for d in designs} == set(LAYOUTS), slot
-    worst, where = 0.0, None
+    worst, where, worst_exact = 0.0, None, 0.0
     routes = {}
     for i, design in enumerate(designs):
         open_page(page, site.as_uri() + query(design, omit_parallel_spring=i % 2 == 0))
@@ -209,8 +209,12 @@ def test_random_designs_agree_with_iwmlib_from_file_url(site, page):
             if rel > worst:
                 worst, where = rel, (key, {slot: lay for slot, (lay, _) in design.items()})
             assert rel <= RTOL, (key, design, got[key], want[key])
-    REPORT["random"] = {"designs": len(designs), "worst": worst, "where": where, "routes": routes}
-    print(f"\n[live explorer] {len(designs)} random designs: worst relative disagreement {worst:.2e} at {where}; routes {routes}")
+        exact = exact_h2_indices(python_design(design))
+        worst_exact = max(worst_exact, *(relative(got[key], exact[key]) for key in exact))
+    REPORT["random"] = {"designs": len(designs), "worst": worst, "where": where, "routes": routes, "worst_exact": worst_exact}
+    print(f"\n[live explorer] {len(designs)} random designs: worst relative disagreement with iwmlib {worst:.2e} at {where}; "
+          f"with exact rational H2 norms {worst_exact:.2e}; routes {routes}")
+    assert worst_exact <= 1e-12
 
 
 @pytest.mark.parametrize("design", NEARLY_UNDAMPED + CORNERS, ids=["undamped-1", "undamped-2", "corner-1", "corner-2", "corner-3"])
@@ -378,6 +382,9 @@ def test_the_built_book_has_the_page_and_it_runs(browser):
     open_page(pg, page_file.as_uri() + EXAMPLE)
     got = read_indices(pg)
     context.close()
+    explorer_requests = [url for url in blocked if "live-explorer" in url]
+    assert not explorer_requests
+    print(f"\n[live explorer] book page: off-machine requests of the book's theme, blocked: {blocked}")
     design = iwm.Design(strut=iwm.parse_absorber_spec("III-4:k=2.7e4,c=2300,b=226"),
                         rotor_bush=iwm.parse_absorber_spec("III-3:k=1.7e5,c=570,b=1.2"))
     want = iwm.evaluate(design).as_dict()

@@ -226,7 +226,7 @@ export function mountExplorer(root, data, search = "") {
     void root.offsetHeight; // style and layout of the new content
     const ms = performance.now() - t0;
     root.setAttribute("data-redraw-ms", ms.toFixed(3));
-    timing.textContent = `redrawn in ${ms.toFixed(1)} ms`;
+    timing.textContent = `${root.hasAttribute("data-ready") ? "redrawn" : "drawn"} in ${ms.toFixed(1)} ms`;
     return ms;
   }
 
