@@ -278,26 +278,40 @@ export function createEvaluator(data) {
     return out;
   }
 
+  const count = xs.length;
+  const sqrtXs = Float64Array.from(sqrtX);
+  /** sum_i coeffs[i] V[i] over the grid, into `out` (the matrix product of iwmlib.batch). */
+  function vanderProduct(coeffs, out) {
+    out.fill(0);
+    const V = vandermonde(coeffs.length);
+    for (let i = 0; i < coeffs.length; i++) {
+      const ci = coeffs[i];
+      const row = V[i];
+      for (let w = 0; w < count; w++) out[w] += ci * row[w];
+    }
+    return out;
+  }
+  const work = { re: new Float64Array(count), im: new Float64Array(count), num: new Float64Array(count) };
+
+  /** |N(j w)|^2 over the grid, from the even and odd parts of N in x = (w / w_ref)^2, into `out`. */
+  function squaredMagnitude(coeffs, out) {
+    const c = polyScale(coeffs, omegaRef);
+    const even = c.filter((_, i) => i % 2 === 0).map((v, i) => (i % 2 ? -v : v));
+    const odd = c.filter((_, i) => i % 2 === 1).map((v, i) => (i % 2 ? -v : v));
+    const re = vanderProduct(even, work.re);
+    const im = vanderProduct(odd, work.im);
+    for (let w = 0; w < count; w++) {
+      const iw = im[w] * sqrtXs[w];
+      out[w] = re[w] * re[w] + iw * iw;
+    }
+    return out;
+  }
+
   function jmSum(num, den) {
-    const parts = [num, den].map((coeffs) => {
-      const c = polyScale(coeffs, omegaRef);
-      const even = c.filter((_, i) => i % 2 === 0).map((v, i) => (i % 2 ? -v : v));
-      const odd = c.filter((_, i) => i % 2 === 1).map((v, i) => (i % 2 ? -v : v));
-      const Ve = vandermonde(even.length);
-      const Vo = vandermonde(odd.length);
-      const out = new Float64Array(xs.length);
-      for (let w = 0; w < xs.length; w++) {
-        let re = 0;
-        for (let i = 0; i < even.length; i++) re += even[i] * Ve[i][w];
-        let im = 0;
-        for (let i = 0; i < odd.length; i++) im += odd[i] * Vo[i][w];
-        im *= sqrtX[w];
-        out[w] = re * re + im * im;
-      }
-      return out;
-    });
+    const numSq = squaredMagnitude(num, work.num);
+    const denSq = squaredMagnitude(den, new Float64Array(count));
     let total = 0;
-    for (let w = 0; w < xs.length; w++) total += parts[0][w] / parts[1][w];
+    for (let w = 0; w < count; w++) total += numSq[w] / denSq[w];
     return Math.sqrt(2.0 * Math.PI * road.speed * road.kappa * jm.step * total);
   }
 
