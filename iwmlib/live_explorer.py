@@ -78,7 +78,7 @@ from .networks import LAYOUT_DESCRIPTIONS, LAYOUTS, PARALLEL_SPRING_LAYOUTS, Par
 from .optimise import Bounds
 from .parameters import Road, VehicleParameters
 
-__all__ = ["BUNDLE_NAME", "JS_MODULES", "SCHEMA", "bundle_source", "explorer_data", "export_explorer", "main"]
+__all__ = ["BUNDLE_NAME", "JS_MODULES", "SCHEMA", "bundle_source", "explorer_data", "export_explorer", "js_sources_dir", "main"]
 
 #: Name and version of the JSON format.
 SCHEMA = "iwm-live-explorer-1"

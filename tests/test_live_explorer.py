@@ -237,7 +237,9 @@ def test_hard_designs_are_exact_and_labelled(site, page, design):
     print(f"\n[live explorer] hard design ({route} route): page vs iwmlib {rel_py:.2e}, page vs exact {rel_exact:.2e}, "
           f"iwmlib vs exact {py_exact:.2e}")
     assert rel_exact <= 1e-12
-    assert rel_py <= RTOL
+    # iwmlib's own float route may be up to ~1e-9 off the exact value here (it rounds w0**i);
+    # the page, exact to rounding, can then be no closer to iwmlib than that
+    assert rel_py <= max(RTOL, py_exact + 1e-12)
 
 
 def test_unstable_design_is_labelled_not_evaluated(site, page):
