@@ -1,9 +1,14 @@
 // J1, J3, Jm and Jm,H2 of one design from the exported vehicle polynomials:
 // the float64 polynomial route of iwmlib/batch.py (BatchEvaluator), with its
-// safeguards: the scaled, equilibrated spectral-split solve with iterative
-// refinement (residual in double-double here, 80-bit in numpy), the float
-// Routh test, and, for a design that the float route cannot certify, the
-// exact Routh test and exact H2 solve (BigInt rationals, exact.js).
+// safeguards: the scaled, equilibrated spectral-split solve with two steps of
+// iterative refinement and its 1e-11 convergence test, the float Routh test
+// with its 1e-14 pivot margin, and, for a design that the float route cannot
+// certify, the exact Routh test and exact H2 solve (BigInt rationals,
+// exact.js). Differences from numpy, all towards exactness: the residual is
+// accumulated in double-double (numpy: 80-bit long double), the frequency
+// scale w0 and the normalisation are powers of two and the right-hand side is
+// double-double, so the float system is exactly that of the coefficients.
+// Jm is the paper's 1571-point sum, evaluated as in iwmlib.batch.
 import { polyAdd, polyMirror, polyMul, polyScale, cancelCommonS } from "./poly.js";
 import { admittanceRational } from "./networks.js";
 import { h2SquaredExact, isHurwitzExact } from "./exact.js";
