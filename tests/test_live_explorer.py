@@ -384,9 +384,8 @@ def test_the_built_book_has_the_page_and_it_runs(browser):
     open_page(pg, page_file.as_uri() + EXAMPLE)
     got = read_indices(pg)
     context.close()
-    explorer_requests = [url for url in blocked if "live-explorer" in url]
-    assert not explorer_requests
-    print(f"\n[live explorer] book page: off-machine requests of the book's theme, blocked: {blocked}")
+    # the book's theme may ask a CDN for MathJax (every page); the explorer itself asks for nothing remote
+    assert not [url for url in blocked if "live-explorer" in url]
     design = iwm.Design(strut=iwm.parse_absorber_spec("III-4:k=2.7e4,c=2300,b=226"),
                         rotor_bush=iwm.parse_absorber_spec("III-3:k=1.7e5,c=570,b=1.2"))
     want = iwm.evaluate(design).as_dict()
