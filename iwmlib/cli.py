@@ -5,6 +5,7 @@ Commands::
     iwm indices --strut III-2:k=2e4,c=3000,b=150 --json   # one design
     iwm optimise bushes --profile full                     # one study
     iwm results                                            # the stored study runs
+    iwm export-explorer data.json                          # the live explorer's data
     iwm reproduce --only strut -p speed_kmh=90             # notebooks and the book
 
 Exit status: 0 on success; 1 when a design is unstable (``indices``) or a
@@ -279,6 +280,30 @@ def _setup_results(sub: argparse._SubParsersAction) -> None:
 
 
 # --------------------------------------------------------------------------
+# iwm export-explorer
+
+
+def _cmd_export_explorer(args: argparse.Namespace) -> int:
+    from .book.live_explorer import export_explorer
+
+    params, road = _vehicle(args)
+    path = export_explorer(args.output, params=params, road=road)
+    print(f"live explorer data written: {path} (and its scripts beside it)")
+    return 0
+
+
+def _setup_export_explorer(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "export-explorer",
+        help="write the live explorer's data (vehicle polynomials, layouts, benchmark) as JSON and scripts",
+        description="Write the data of the book's live explorer page for a vehicle and road.",
+    )
+    p.add_argument("output", metavar="OUT.json", help="the JSON file; the data script and the bundle go beside it")
+    _add_vehicle_options(p, with_model=False)
+    p.set_defaults(func=_cmd_export_explorer)
+
+
+# --------------------------------------------------------------------------
 # iwm reproduce
 
 
@@ -354,7 +379,7 @@ def _setup_reproduce(sub: argparse._SubParsersAction) -> None:
 # --------------------------------------------------------------------------
 # entry point
 
-_COMMANDS = (_setup_indices, _setup_optimise, _setup_results, _setup_reproduce)
+_COMMANDS = (_setup_indices, _setup_optimise, _setup_results, _setup_export_explorer, _setup_reproduce)
 
 
 def build_parser() -> argparse.ArgumentParser:

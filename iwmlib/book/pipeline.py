@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from .chapters import CHAPTERS, Chapter, project_root, resolve_chapters
+from .live_explorer import export_explorer
 from .parameters import declared_parameters, validate_parameters
 from .run import PROFILES
 
@@ -169,7 +170,12 @@ def _notebook_results_dir(results: Path, root: Path) -> str:
 
 
 def build_book(book_dir: Path, log=print) -> None:
-    """``jupyter-book build -W -n --keep-going`` in ``book_dir`` (no execution)."""
+    """``jupyter-book build -W -n --keep-going`` in ``book_dir`` (no execution).
+
+    The data and script bundle of the live explorer page are written into the
+    book's static files first (:func:`iwmlib.book.live_explorer.export_explorer`).
+    """
+    export_explorer(book_dir / "book" / "_static" / "live-explorer" / "generated" / "explorer-data.json")
     exe = Path(sys.executable).with_name("jupyter-book")
     command = [str(exe) if exe.exists() else (shutil.which("jupyter-book") or "jupyter-book")]
     command += ["build", "-W", "-n", "--keep-going", str(book_dir)]
