@@ -310,7 +310,7 @@ def _setup_export_explorer(sub: argparse._SubParsersAction) -> None:
 def _cmd_reproduce(args: argparse.Namespace) -> int:
     from .book.chapters import project_root
     from .book.parameters import parse_parameter
-    from .book.pipeline import InputError, reproduce
+    from .book.pipeline import BookBuildFailed, ChapterFailed, InputError, reproduce
 
     parameters = {}
     with _as_usage_error():
@@ -333,7 +333,7 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
         )
     except InputError as exc:
         raise UsageError(str(exc)) from None
-    except Failure as exc:
+    except (ChapterFailed, BookBuildFailed) as exc:
         raise Failure(str(exc)) from None
     return 0
 

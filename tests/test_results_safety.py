@@ -259,3 +259,19 @@ def _task_of(record):
         Road(**record["road"]),
     )
     return Task({}, problem, record["method"], Budget(**record["budget"]), record["seed"])
+
+
+def test_a_failed_chapter_is_one_line_exit_1(capsys, monkeypatch):
+    from iwmlib.book import pipeline
+
+    def failed(**kwargs):
+        raise pipeline.ChapterFailed("04_strut_optimisation failed: ValueError: speed_kmh must be positive")
+
+    monkeypatch.setattr(pipeline, "reproduce", failed)
+    err = _one_line_error(capsys, ["reproduce", "--only", "strut", "--no-build", "-p", "speed_kmh=-60"], status=1)
+    assert "speed_kmh must be positive" in err
+
+
+def test_a_repeated_notebook_parameter_is_refused(capsys):
+    err = _one_line_error(capsys, ["reproduce", "--only", "strut", "-p", "speed_kmh=90", "-p", "speed_kmh=80"])
+    assert "parameter 'speed_kmh' is given twice" in err
