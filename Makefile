@@ -9,8 +9,9 @@ STAMP  := $(VENV)/.installed
 
 PYTEST_ARGS ?=
 BOOK_CMD    ?= $(BIN)/iwm reproduce --profile full
+PDF_CMD     ?= $(BIN)/python -m iwmlib.book_pdf --profile full
 
-.PHONY: all venv test book bench bench-studies clean
+.PHONY: all venv test book pdf assets bench bench-studies clean
 
 all: test book
 
@@ -30,6 +31,15 @@ book: $(STAMP)
 	$(BOOK_CMD)
 	@test -f _build/html/index.html || { echo "error: _build/html/index.html was not built" >&2; exit 1; }
 	@echo "Book built: _build/html/index.html"
+
+# The whole book as one PDF (_build/pdf/book.pdf), printed by Debian's headless
+# Chromium from the executed chapters (only missing chapters are run first).
+pdf: $(STAMP)
+	$(PDF_CMD)
+
+# MathJax, require.js and the widget renderer for the book (also done by `make book`).
+assets: $(STAMP)
+	$(BIN)/python -m iwmlib.book_assets _build/assets
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_indices.py

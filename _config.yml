@@ -61,6 +61,11 @@ repository:
   branch: main
 
 sphinx:
+  # Serves MathJax and the widget renderer from _static/vendor when the build
+  # fetched them (iwmlib.book_assets, run by `iwm reproduce` before the build);
+  # otherwise leaves Sphinx's and myst-nb's CDN defaults.
+  extra_extensions:
+    - iwmlib.book_assets
   config:
     suppress_warnings: []
     bibtex_reference_style: author_year

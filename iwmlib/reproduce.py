@@ -44,6 +44,7 @@ __all__ = [
     "declared_parameters",
     "parse_parameter",
     "check_parameters",
+    "notebook_parameters",
     "validate_parameters",
     "Run",
     "reproduce",
@@ -468,6 +469,36 @@ class Run:
         options.update(kwargs)
         return studies.run_study(name, **options)
 
+    def provenance(self, glue_as: str | None = "provenance"):
+        """The provenance table of this page (:func:`iwmlib.provenance.provenance_table`).
+
+        Commit, date, versions, profile, optimiser and seed, and every
+        parameter papermill set to something other than the notebook's
+        default. With ``glue_as``, the commit (``<glue_as>_commit``), the
+        numpy version (``<glue_as>_numpy``) and the table itself are glued
+        for other pages.
+        """
+        from .provenance import provenance, provenance_table
+
+        defaults, injected = notebook_parameters()
+        if not defaults:  # not run in IPython: this run's own values are all there is
+            defaults = dict(COMMON_PARAMETERS)
+        values = {**defaults, **injected}
+        same_dir = "results_dir" in values and "results_dir" in defaults and (
+            resolve_results_dir(values["results_dir"]) == resolve_results_dir(defaults["results_dir"])
+        )
+        if same_dir:  # the absolute path iwm reproduce passes for the default folder
+            values["results_dir"] = defaults["results_dir"]
+        info = provenance(values, defaults)
+        table = provenance_table(info)
+        if glue_as:
+            glue(f"{glue_as}_commit", info["commit"] or "unknown")
+            dirty = {True: "with uncommitted changes", False: "clean tree", None: "tree state unknown"}[info["dirty"]]
+            glue(f"{glue_as}_dirty", dirty)
+            glue(f"{glue_as}_numpy", info["packages"].get("numpy", "unknown"))
+            glue(glue_as, table)
+        return table
+
     def summary(self):
         """A :class:`~iwmlib.tables.Table` of the parameters of this run."""
         from .tables import Table
@@ -482,6 +513,30 @@ class Run:
         for key, value in self.extra.items():
             rows.append([key, str(value)])
         return Table(["parameter of this run", "value"], rows, align="ll")
+
+
+def notebook_parameters(shell=None) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(declared defaults, values papermill injected) of the running notebook.
+
+    Read from the kernel's input history, as :func:`check_parameters` does:
+    the parameters cell is the first one assigning every name of
+    :data:`COMMON_PARAMETERS`, the injected cell the last one starting
+    ``# Parameters``. Both are empty outside IPython.
+    """
+    if shell is None:
+        try:
+            from IPython import get_ipython
+        except ImportError:  # pragma: no cover
+            return {}, {}
+        shell = get_ipython()
+    history = [src for src in (shell.user_ns.get("In", []) if shell is not None else []) if isinstance(src, str)]
+    injected_cells = [src for src in history if src.lstrip().startswith("# Parameters\n")]
+    injected = _assigned_names(injected_cells[-1]) if injected_cells else {}
+    for src in history:
+        names = _assigned_names(src)
+        if src not in injected_cells and set(COMMON_PARAMETERS) <= set(names):
+            return names, injected
+    return {}, injected
 
 
 def resolve_results_dir(path: str | os.PathLike) -> Path:
@@ -566,18 +621,25 @@ def execute_chapter(
     return elapsed
 
 
-def build_book(book_dir: Path, log=print) -> None:
-    """``jupyter-book build -W -n --keep-going`` in ``book_dir`` (no execution)."""
+def build_book(book_dir: Path, log=print, builder: str = "html") -> None:
+    """``jupyter-book build -W -n --keep-going`` in ``book_dir`` (no execution).
+
+    The book's MathJax and widget renderer are put in place first
+    (:func:`iwmlib.book_assets.prepare`; CDNs if they cannot be had).
+    """
+    from . import book_assets
+
+    book_assets.prepare(Path(book_dir) / book_assets.ASSETS_DIR, log=log)
     exe = Path(sys.executable).with_name("jupyter-book")
     command = [str(exe) if exe.exists() else (shutil.which("jupyter-book") or "jupyter-book")]
-    command += ["build", "-W", "-n", "--keep-going", str(book_dir)]
+    command += ["build", "-W", "-n", "--keep-going", "--builder", builder, str(book_dir)]
     log(f"[iwm reproduce] building the book: {' '.join(command)}")
     proc = subprocess.run(command, cwd=str(book_dir), capture_output=True, text=True)
     if proc.returncode != 0:
         sys.stderr.write(proc.stdout[-6000:])
         sys.stderr.write(proc.stderr[-6000:])
         raise RuntimeError(f"jupyter-book build failed (exit status {proc.returncode}); see the messages above")
-    log(f"[iwm reproduce] book built: {book_dir / '_build' / 'html' / 'index.html'}")
+    log(f"[iwm reproduce] book built: {book_dir / '_build' / builder}")
 
 
 def reproduce(
