@@ -19,3 +19,4 @@ parts:
     chapters:
       - file: book/reproducibility
       - file: book/references
+      - file: book/how-to-cite
