@@ -1,5 +1,6 @@
-"""Shared fixtures: the reference model (an independent implementation)."""
+"""Shared fixtures: the reference model (an independent implementation) and the built book."""
 
+import shutil
 import sys
 from pathlib import Path
 
@@ -14,3 +15,17 @@ import iwmlib  # noqa: E402
 def benchmark_indices():
     """Indices of the paper's default design, computed by iwmlib."""
     return iwmlib.default_indices()
+
+
+@pytest.fixture(scope="session")
+def built_book():
+    """``_build/html`` of the quick-profile book (notebooks run once per session), built with ``-W``."""
+    from notebook_session import executed_book
+
+    from iwmlib import reproduce
+
+    book_dir, _, _ = executed_book()
+    shutil.rmtree(book_dir / "_build", ignore_errors=True)
+    reproduce._prepare_book_dir(reproduce.project_root(), book_dir)
+    reproduce.build_book(book_dir, log=lambda *_: None)  # raises if the -W build fails
+    return book_dir / "_build" / "html"

@@ -2,12 +2,9 @@
 
 from __future__ import annotations
 
-import shutil
-
 import pytest
 
 from iwmlib import reproduce
-from notebook_session import executed_book
 
 pytestmark = pytest.mark.slow
 
@@ -26,13 +23,7 @@ EXPECTED = {
 }
 
 
-@pytest.fixture(scope="module")
-def built_book():
-    book_dir, _, _ = executed_book()
-    shutil.rmtree(book_dir / "_build", ignore_errors=True)
-    reproduce._prepare_book_dir(reproduce.project_root(), book_dir)
-    reproduce.build_book(book_dir, log=lambda *_: None)  # raises if the -W build fails
-    return book_dir / "_build" / "html"
+# built_book (conftest.py): the quick-profile book, built once per session
 
 
 def test_index_and_every_page_exist(built_book):
@@ -59,3 +50,45 @@ def test_reproducibility_page_glues_numbers_from_the_chapters(built_book):
     assert "reconstructed" in html and "Table 1. Parameters" in html
     refs = (built_book / "book" / "references.html").read_text(encoding="utf-8")
     assert "Luo" in refs and "Smith" in refs
+
+
+def _head_commit() -> str:
+    import subprocess
+
+    return subprocess.run(["git", "rev-parse", "HEAD"], cwd=reproduce.project_root(), check=True,
+                          capture_output=True, text=True).stdout.strip()
+
+
+@pytest.mark.parametrize("stem", list(EXPECTED))
+def test_every_chapter_ends_with_its_provenance(built_book, stem):
+    import numpy
+
+    html = (built_book / "book" / "chapters" / f"{stem}.html").read_text(encoding="utf-8")
+    tail = html[html.index("Provenance of this page"):]
+    assert _head_commit() in tail
+    for needle in ("numpy", numpy.__version__, "scipy", "pymoo", "matplotlib", "papermill", "jupyter-book",
+                   "optimiser, seed", "fast, 0", "quick"):
+        assert needle in tail, f"{stem}: {needle!r} missing from the provenance table"
+    # the tests pass results_dir (a temporary folder): the one parameter that differs from the defaults
+    assert "parameter <code>results_dir</code>" in tail and "parameter <code>profile</code>" not in tail
+
+
+def test_reproducibility_and_citation_pages_state_the_commit_and_numpy(built_book):
+    import numpy
+
+    import re
+
+    repro = (built_book / "book" / "reproducibility.html").read_text(encoding="utf-8")
+    text = re.sub(r"\s+", " ", re.sub(r"<[^>]+>", "", repro))
+    assert f"commit {_head_commit()}" in text and f"numpy {numpy.__version__}." in text
+    cite = (built_book / "book" / "how-to-cite.html").read_text(encoding="utf-8")
+    assert "Vehicle System Dynamics" in cite and "62(8)" in cite and _head_commit() in cite
+
+
+def test_citation_file_names_the_companion_and_the_paper():
+    import yaml
+
+    cff = yaml.safe_load((reproduce.project_root() / "CITATION.cff").read_text(encoding="utf-8"))
+    assert cff["cff-version"] == "1.2.0" and cff["type"] == "software"
+    paper = cff["preferred-citation"]
+    assert (paper["journal"], paper["volume"], paper["issue"], paper["year"]) == ("Vehicle System Dynamics", 62, 8, 2024)
