@@ -10,9 +10,10 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
 from typing import Any
 
-__all__ = ["check_positive_finite", "check_in_range", "check_seed", "check_positive_int"]
+__all__ = ["check_positive_finite", "check_in_range", "check_seed", "check_positive_int", "check_jobs"]
 
 
 def check_positive_finite(name: str, value: Any) -> float:
@@ -77,3 +78,12 @@ def check_positive_int(name: str, value: Any) -> int:
     if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < 1:
         raise ValueError(f"{name} must be a positive integer, got {value!r}")
     return int(value)
+
+
+def check_jobs(n_jobs: Any) -> int:
+    """A number of parallel workers: a positive integer, -1 (all CPUs), or None (all CPUs)."""
+    if n_jobs is None:
+        return os.cpu_count() or 1
+    if isinstance(n_jobs, bool) or not isinstance(n_jobs, numbers.Integral) or n_jobs == 0 or n_jobs < -1:
+        raise ValueError(f"n_jobs must be a positive integer or -1 (all CPUs), got {n_jobs!r}")
+    return int(n_jobs)

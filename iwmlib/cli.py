@@ -28,6 +28,7 @@ import warnings
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 
+from ._validation import check_jobs
 from .indices import evaluate
 from .model import MODELS, Design, build_model
 from .networks import parse_absorber_spec
@@ -197,17 +198,15 @@ def _setup_indices(sub: argparse._SubParsersAction) -> None:
 
 
 def _cmd_optimise(args: argparse.Namespace) -> int:
-    from .studies import STUDIES, format_summary, run_inputs, run_study, summarise
-    from .studies.catalogue import _context
-    from .studies.store import run_key, run_path
+    from .studies import STUDIES, format_summary, result_path, run_study, summarise
 
     if args.study not in STUDIES:
         raise UsageError(f"unknown study {args.study!r}; known: {', '.join(STUDIES)}")
     params, road = _vehicle(args)
+    options = dict(params=params, road=road, method=args.method, seed=args.seed, results_dir=args.results_dir)
     with _as_usage_error():
-        ctx = _context(
-            args.study, args.profile, params, road, args.method, args.seed, args.jobs, args.results_dir, False, None
-        )
+        path = result_path(args.study, args.profile, **options)
+        check_jobs(args.jobs)
     args._results_dir = args.results_dir
     started = time.perf_counter()
     records = run_study(
@@ -221,9 +220,8 @@ def _cmd_optimise(args: argparse.Namespace) -> int:
         results_dir=args.results_dir,
         progress=not args.no_progress,
     )
-    path = run_path(args.results_dir, args.study, run_key(run_inputs(ctx)))
     print(
-        f"study {args.study} ({args.profile} profile, method {ctx.method}): {len(records)} records -> {path}"
+        f"study {args.study} ({args.profile} profile, method {args.method or 'fast'}): {len(records)} records -> {path}"
         f" in {time.perf_counter() - started:.1f} s"
     )
     rows = summarise(args.study, records)

@@ -21,6 +21,7 @@ __all__ = [
     "parse_parameter",
     "validate_parameters",
     "check_parameters",
+    "notebook_parameters",
 ]
 
 #: Parameters every notebook declares, with their defaults.
@@ -204,3 +205,27 @@ def check_parameters(shell=None) -> list[str]:
             f"unknown parameter {unknown[0]!r}; this notebook's parameters: {', '.join(declared) or '(none)'}"
         )
     return list(injected)
+
+
+def notebook_parameters(shell=None) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(declared defaults, values papermill injected) of the running notebook.
+
+    Read from the kernel's input history, as :func:`check_parameters` does:
+    the parameters cell is the first one assigning every name of
+    :data:`COMMON_PARAMETERS`, the injected cell the last one starting
+    ``# Parameters``. Both are empty outside IPython.
+    """
+    if shell is None:
+        try:
+            from IPython import get_ipython
+        except ImportError:  # pragma: no cover
+            return {}, {}
+        shell = get_ipython()
+    history = [src for src in (shell.user_ns.get("In", []) if shell is not None else []) if isinstance(src, str)]
+    injected_cells = [src for src in history if src.lstrip().startswith("# Parameters\n")]
+    injected = _assigned_names(injected_cells[-1]) if injected_cells else {}
+    for src in history:
+        names = _assigned_names(src)
+        if src not in injected_cells and set(COMMON_PARAMETERS) <= set(names):
+            return names, injected
+    return {}, injected

@@ -24,6 +24,7 @@ import time
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
+from . import assets as book_assets
 from .chapters import CHAPTERS, Chapter, project_root, resolve_chapters
 from .live_explorer import export_explorer
 from .parameters import declared_parameters, validate_parameters
@@ -169,23 +170,26 @@ def _notebook_results_dir(results: Path, root: Path) -> str:
     return os.path.relpath(results, root)
 
 
-def build_book(book_dir: Path, log=print) -> None:
+def build_book(book_dir: Path, log=print, builder: str = "html") -> None:
     """``jupyter-book build -W -n --keep-going`` in ``book_dir`` (no execution).
 
-    The data and script bundle of the live explorer page are written into the
-    book's static files first (:func:`iwmlib.book.live_explorer.export_explorer`).
+    The book's MathJax and widget renderer are put in place first
+    (:func:`iwmlib.book.assets.prepare`; CDNs if they cannot be had), and the
+    data and script bundle of the live explorer page are written into the
+    book's static files (:func:`iwmlib.book.live_explorer.export_explorer`).
     """
+    book_assets.prepare(Path(book_dir) / book_assets.ASSETS_DIR, log=log)
     export_explorer(book_dir / "book" / "_static" / "live-explorer" / "generated" / "explorer-data.json")
     exe = Path(sys.executable).with_name("jupyter-book")
     command = [str(exe) if exe.exists() else (shutil.which("jupyter-book") or "jupyter-book")]
-    command += ["build", "-W", "-n", "--keep-going", str(book_dir)]
+    command += ["build", "-W", "-n", "--keep-going", "--builder", builder, str(book_dir)]
     log(f"[iwm reproduce] building the book: {' '.join(command)}")
     proc = subprocess.run(command, cwd=str(book_dir), capture_output=True, text=True)
     if proc.returncode != 0:
         sys.stderr.write(proc.stdout[-6000:])
         sys.stderr.write(proc.stderr[-6000:])
         raise BookBuildFailed(f"jupyter-book build failed (exit status {proc.returncode}); see the messages above")
-    log(f"[iwm reproduce] book built: {book_dir / '_build' / 'html' / 'index.html'}")
+    log(f"[iwm reproduce] book built: {book_dir / '_build' / builder}")
 
 
 def _plan(profile, only, parameters, results_dir, book_dir, root):

@@ -32,8 +32,9 @@ from ..parameters import VehicleParameters
 from ..quantities import DEFAULT_KAPPA, DEFAULT_SPEED_KMH
 from ..road import Road
 from .chapters import project_root
-from .parameters import COMMON_PARAMETERS, check_parameters
+from .parameters import COMMON_PARAMETERS, check_parameters, notebook_parameters
 from .plots import use_book_style
+from .provenance import provenance, provenance_table
 from .tables import Table
 
 __all__ = ["PROFILES", "Run", "setup", "resolve_results_dir", "glue"]
@@ -76,6 +77,7 @@ class Run:
     results_dir: Path = Path("results")
     extra: dict = field(default_factory=dict)
     layouts: tuple | None = None
+    result_files: list = field(default_factory=list)
 
     def __post_init__(self) -> None:
         if self.profile not in PROFILES:
@@ -168,10 +170,59 @@ class Run:
         options.setdefault("layouts", self.layouts)
         layouts = options["layouts"] or studies.PROFILE_SETTINGS[self.profile].layouts
         self.extra.setdefault("layouts tried", ", ".join(layouts))
-        return studies.run_study(name, **options)
+        records = studies.run_study(name, **options)
+        self._note_result_file(name, options)
+        return records
+
+    def _note_result_file(self, name: str, options: Mapping[str, Any]) -> None:
+        """Remember the stored run of study ``name`` (for the figure captions, see :meth:`summary`)."""
+        kwargs = {k: options[k] for k in ("params", "road", "method", "seed", "results_dir", "layouts")}
+        path = studies.result_path(name, options["profile"], **kwargs)
+        try:
+            shown = os.path.relpath(path, project_root())
+        except ValueError:  # pragma: no cover - no project root
+            shown = str(path)
+        if shown not in self.result_files:
+            self.result_files.append(shown)
+
+    def provenance(self, glue_as: str | None = "provenance"):
+        """The provenance table of this page (:func:`iwmlib.book.provenance.provenance_table`).
+
+        Commit, date, versions, profile, optimiser and seed, and every
+        parameter papermill set to something other than the notebook's
+        default. With ``glue_as``, the commit (``<glue_as>_commit``), the
+        numpy version (``<glue_as>_numpy``) and the table itself are glued
+        for other pages.
+        """
+        defaults, injected = notebook_parameters()
+        if not defaults:  # not run in IPython: this run's own values are all there is
+            defaults = dict(COMMON_PARAMETERS)
+        values = {**defaults, **injected}
+        same_dir = (
+            "results_dir" in values
+            and "results_dir" in defaults
+            and resolve_results_dir(values["results_dir"]) == resolve_results_dir(defaults["results_dir"])
+        )
+        if same_dir:
+            values["results_dir"] = defaults["results_dir"]
+        info = provenance(values, defaults)
+        table = provenance_table(info)
+        if glue_as:
+            glue(f"{glue_as}_commit", info["commit"] or "unknown")
+            dirty = {True: "with uncommitted changes", False: "clean tree", None: "tree state unknown"}[info["dirty"]]
+            glue(f"{glue_as}_dirty", dirty)
+            glue(f"{glue_as}_numpy", info["packages"].get("numpy", "unknown"))
+            glue(glue_as, table)
+        return table
 
     def summary(self):
-        """A :class:`~iwmlib.book.tables.Table` of the parameters of this run."""
+        """A :class:`~iwmlib.book.tables.Table` of the parameters of this run.
+
+        Also glues ``source_results``: the stored study runs this chapter read
+        (``results/<study>/<key>.json``, relative to the project), which the
+        figure captions name.
+        """
+        glue("source_results", ", ".join(self.result_files) or "none (computed directly)")
         rows = [
             ["optimisation profile", self.profile],
             ["vehicle speed V [km/h]", f"{self.speed_kmh:g}"],

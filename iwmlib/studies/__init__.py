@@ -8,7 +8,7 @@ the queries on it), :mod:`~iwmlib.studies.profiles` (budgets),
 (the studies themselves, :func:`run_study`, :func:`load_study`).
 """
 
-from .catalogue import CATALOGUE, STUDIES, Study, load_study, run_inputs, run_study, summarise
+from .catalogue import CATALOGUE, STUDIES, Study, load_study, result_path, run_inputs, run_study, summarise
 from .engine import CacheMismatchWarning
 from .profiles import PROFILE_SETTINGS, PROFILES, Profile, Stage
 from .records import (
@@ -50,6 +50,7 @@ __all__ = [
     "optimised_slots",
     "relaxation_curve",
     "relaxation_reach",
+    "result_path",
     "run_inputs",
     "run_study",
     "summarise",

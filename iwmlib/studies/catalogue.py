@@ -45,7 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._validation import check_seed
+from .._validation import check_jobs, check_seed
 from ..indices import BatchEvaluator
 from ..model import iwm_model
 from ..networks import LAYOUTS
@@ -69,9 +69,9 @@ from .records import (
     case_label,
     pair_rank_group,
 )
-from .store import read_run, run_key, write_run
+from .store import read_run, run_key, run_path, write_run
 
-__all__ = ["Study", "CATALOGUE", "STUDIES", "run_inputs", "run_study", "load_study", "summarise"]
+__all__ = ["Study", "CATALOGUE", "STUDIES", "run_inputs", "run_study", "load_study", "result_path", "summarise"]
 
 
 # --------------------------------------------------------------------------
@@ -311,14 +311,6 @@ def _check_layouts(layouts: Sequence[str] | None, profile: Profile) -> tuple[str
     return names
 
 
-def _check_jobs(n_jobs: int | None) -> int:
-    if n_jobs is None:
-        return os.cpu_count() or 1
-    if isinstance(n_jobs, bool) or not isinstance(n_jobs, int) or n_jobs == 0 or n_jobs < -1:
-        raise ValueError(f"n_jobs must be a positive integer or -1 (all CPUs), got {n_jobs!r}")
-    return n_jobs
-
-
 def run_inputs(ctx: Context) -> dict:
     """Everything that determines a study run's records (the key of its result file)."""
     defaults = VehicleParameters().as_dict()
@@ -365,7 +357,7 @@ def _context(
         road=road or Road(),
         method=method,
         seed=check_seed(seed),
-        n_jobs=_check_jobs(n_jobs),
+        n_jobs=check_jobs(n_jobs),
         results_dir=Path(results_dir),
         progress=progress,
         layouts=_check_layouts(layouts, PROFILE_SETTINGS[profile]),
@@ -482,6 +474,25 @@ def load_study(
             f"(key {run_key(inputs)}; see `iwm results`, or run it with run_study)"
         )
     return records
+
+
+def result_path(
+    name: str,
+    profile: str = "quick",
+    *,
+    params: VehicleParameters | None = None,
+    road: Road | None = None,
+    method: str | None = None,
+    seed: int = 0,
+    results_dir: str | os.PathLike = "results",
+    layouts: Sequence[str] | None = None,
+) -> Path:
+    """Where :func:`run_study` stores the run of study ``name`` with these inputs.
+
+    Returns ``<results_dir>/<study>/<key>.json`` (see :mod:`iwmlib.studies.store`).
+    """
+    ctx = _context(name, profile, params, road, method, seed, 1, results_dir, False, layouts)
+    return run_path(ctx.results_dir, name, run_key(run_inputs(ctx)))
 
 
 def summarise(name: str, records: Sequence[Mapping]) -> list[dict]:
