@@ -120,3 +120,15 @@ def test_citation_file_names_the_companion_and_the_paper():
         8,
         2024,
     )
+
+
+def test_no_absolute_path_of_this_machine_in_the_html(built_book):
+    """Every page, source copy and static file of the built book is free of this machine's paths."""
+    from notebook_session import ROOT
+
+    book_dir = built_book.parent.parent
+    for path in built_book.rglob("*"):
+        if path.is_file() and path.suffix in {".html", ".ipynb", ".txt", ".js", ".json", ".css"}:
+            text = path.read_text(encoding="utf-8", errors="replace")
+            for machine_path in (str(ROOT), str(book_dir)):
+                assert machine_path not in text, f"{path.relative_to(built_book)} shows {machine_path}"

@@ -120,5 +120,12 @@ def test_reproduce_only_one_chapter_with_a_parameter(tmp_path):
     injected = next(c for c in nb["cells"] if "injected-parameters" in c.get("metadata", {}).get("tags", []))
     assert "speed_kmh = 90.0" in "".join(injected["source"])
     assert not errors(nb)
+    provenance = [
+        "".join(o.get("data", {}).get("text/html", ""))
+        for c in nb["cells"]
+        if "run.provenance()" in "".join(c["source"])
+        for o in c.get("outputs", [])
+    ]
+    assert any("speed_kmh" in html and "90" in html for html in provenance)  # the changed parameter is shown
     assert all(p.read_bytes() == content for p, content in before.items())  # the 60 km/h results are untouched
     assert len(list((results / "strut").glob("*.json"))) == 2  # the 90 km/h run sits beside them

@@ -24,7 +24,11 @@ from .tables import Table, difference, fmt
 __all__ = ["SLIDER_RANGES", "explorer_figure", "design_from_controls", "explorer"]
 
 #: Slider range and start value of each element: stiffness [N/m], damping [N s/m], inertance [kg].
-SLIDER_RANGES: dict[str, tuple[float, float, float]] = {"k": (1e3, 1e7, 1e5), "c": (10.0, 1e5, 1e3), "b": (0.1, 1e4, 10.0)}
+SLIDER_RANGES: dict[str, tuple[float, float, float]] = {
+    "k": (1e3, 1e7, 1e5),
+    "c": (10.0, 1e5, 1e3),
+    "b": (0.1, 1e4, 10.0),
+}
 
 #: Frequencies of the explorer's figures [Hz].
 FREQUENCIES = np.logspace(-1, np.log10(300.0), 400)
@@ -98,19 +102,27 @@ def explorer(initial: Design, model: LumpedModel, road: Road):
     """The explorer's ipywidgets: a layout menu and k, c, b sliders per location, speed and roughness."""
     import ipywidgets as widgets
     import matplotlib.pyplot as plt
-    from IPython.display import display
 
     def slot_controls(slot, ab):
         menu = widgets.Dropdown(
-            options=list(LAYOUTS), value=ab.name, description=f"{SLOT_SYMBOLS[slot]}(s)",
+            options=list(LAYOUTS),
+            value=ab.name,
+            description=f"{SLOT_SYMBOLS[slot]}(s)",
             layout=widgets.Layout(width="170px"),
         )
         sliders = {}
         for sym, (lo, hi, start) in SLIDER_RANGES.items():
             value = float(ab.values.get(sym, start)) or start
             sliders[sym] = widgets.FloatLogSlider(
-                value=min(max(value, lo), hi), base=10, min=np.log10(lo), max=np.log10(hi), step=0.01,
-                description=sym, readout_format=".3g", continuous_update=False, layout=widgets.Layout(width="330px"),
+                value=min(max(value, lo), hi),
+                base=10,
+                min=np.log10(lo),
+                max=np.log10(hi),
+                step=0.01,
+                description=sym,
+                readout_format=".3g",
+                continuous_update=False,
+                layout=widgets.Layout(width="330px"),
             )
         return menu, sliders
 
@@ -119,25 +131,44 @@ def explorer(initial: Design, model: LumpedModel, road: Road):
         value=road.speed_kmh, min=10, max=150, step=5, description="V [km/h]", continuous_update=False
     )
     rough = widgets.FloatLogSlider(
-        value=road.kappa, base=10, min=-8, max=-5, step=0.05, description="κ", readout_format=".2g",
+        value=road.kappa,
+        base=10,
+        min=-8,
+        max=-5,
+        step=0.05,
+        description="κ",
+        readout_format=".2g",
         continuous_update=False,
     )
-
-    def update(**state):
-        for slot in SLOTS:
-            tree = LAYOUTS[state[f"{slot}_layout"]]
-            needed, fixed = symbols(tree), removable_symbols(tree)
-            for sym, slider in controls[slot][1].items():
-                slider.disabled = sym not in needed or sym in fixed
-        fig, table = explorer_figure(design_from_controls(state), model, Road.from_kmh(state["speed_kmh"], state["kappa"]))
-        display(table)
-        plt.show(fig)
 
     inputs = {"speed_kmh": speed, "kappa": rough}
     for slot, (menu, sliders) in controls.items():
         inputs[f"{slot}_layout"] = menu
         for sym, slider in sliders.items():
             inputs[f"{slot}_{sym}"] = slider
-    out = widgets.interactive_output(update, inputs)
+    out = widgets.Output()
+
+    def update(change=None):
+        state = {name: control.value for name, control in inputs.items()}
+        for slot in SLOTS:
+            tree = LAYOUTS[state[f"{slot}_layout"]]
+            needed, fixed = symbols(tree), removable_symbols(tree)
+            for sym, slider in controls[slot][1].items():
+                slider.disabled = sym not in needed or sym in fixed
+        fig, table = explorer_figure(
+            design_from_controls(state), model, Road.from_kmh(state["speed_kmh"], state["kappa"])
+        )
+        # written into the output widget's state, not captured from the kernel's output: executing the
+        # notebook (papermill, nbclient) then never routes cell output into a widget, which can hang it
+        out.outputs = ()
+        out.append_display_data(table)
+        out.append_display_data(fig)
+        plt.close(fig)
+
+    for control in inputs.values():
+        control.observe(update, names="value")
+    update()
     columns = [widgets.VBox([menu, *sliders.values()]) for menu, sliders in controls.values()]
-    return widgets.VBox([widgets.HBox(columns, layout=widgets.Layout(flex_flow="row wrap")), widgets.HBox([speed, rough]), out])
+    return widgets.VBox(
+        [widgets.HBox(columns, layout=widgets.Layout(flex_flow="row wrap")), widgets.HBox([speed, rough]), out]
+    )
