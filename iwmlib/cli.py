@@ -205,8 +205,21 @@ def _cmd_optimise(args: argparse.Namespace) -> int:
         raise UsageError(f"unknown study {args.study!r}; known: {', '.join(STUDIES)}")
     params, road = _vehicle(args)
     with _as_usage_error():
+        from .book.parameters import parse_parameter
+
+        options = dict(parse_parameter(item) for item in args.option) or None
         ctx = _context(
-            args.study, args.profile, params, road, args.method, args.seed, args.jobs, args.results_dir, False, None
+            args.study,
+            args.profile,
+            params,
+            road,
+            args.method,
+            args.seed,
+            args.jobs,
+            args.results_dir,
+            False,
+            None,
+            options,
         )
     args._results_dir = args.results_dir
     started = time.perf_counter()
@@ -220,6 +233,7 @@ def _cmd_optimise(args: argparse.Namespace) -> int:
         n_jobs=args.jobs,
         results_dir=args.results_dir,
         progress=not args.no_progress,
+        options=options,
     )
     path = run_path(args.results_dir, args.study, run_key(run_inputs(ctx)))
     print(
@@ -250,6 +264,15 @@ def _setup_optimise(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--jobs", type=int, default=None, action=_Once, help="parallel workers (default: all CPUs)")
     p.add_argument(
         "--results-dir", default="results", action=_Once, help="where results and the cache go (default results)"
+    )
+    p.add_argument(
+        "--option",
+        "-o",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="an option of the study (repeatable; VALUE read as YAML), e.g. for sensitivity: "
+        "-o elements=[k,c] -o span=0.3 -o grid=11",
     )
     _add_vehicle_options(p, with_model=False)
     p.add_argument("--no-progress", action="store_true", help="no progress bars")

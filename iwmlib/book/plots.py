@@ -24,7 +24,7 @@ from typing import Iterable, Mapping, Sequence
 import numpy as np
 
 from ..model import Design, LumpedModel
-from ..quantities import INDICES, OUTPUTS, SLOT_SYMBOLS
+from ..quantities import ELEMENT_NAMES, INDICES, OUTPUTS, SLOT_SYMBOLS
 from ..realisation import state_space
 from ..networks import LAYOUT_DESCRIPTIONS, LAYOUTS, Damper, Inerter, Network, Parallel, Series, Spring
 
@@ -687,13 +687,20 @@ def plot_relaxation(records: Sequence[Mapping], paper: Mapping[str, float | None
     return fig
 
 
+def _axis_element(record: Mapping, axis: int) -> str | None:
+    """The element varied along grid axis ``axis`` (0 rows, 1 columns), or None."""
+    elements = list(record.get("elements", ["c", "b"])) + [None]
+    return elements[axis]
+
+
 def plot_sensitivity(record: Mapping, ax=None, *, unit_scale: float = 1.0, unit: str = "", title: str = ""):
-    """Contours of an index over damping and inertance factors (the paper's Figures 6 and 7).
+    """Contours of an index over the factors of two elements (the paper's Figures 6 and 7).
 
     Parameters
     ----------
     record : dict
-        A record of the ``sensitivity`` study.
+        A record of the ``sensitivity`` study (rows: ``elements[0]``,
+        columns: ``elements[1]``).
     ax : matplotlib Axes, optional
     unit_scale, unit : float, str
         Display scale and unit of the index (e.g. 1e6, "µm" for Jm).
@@ -707,21 +714,22 @@ def plot_sensitivity(record: Mapping, ax=None, *, unit_scale: float = 1.0, unit:
     if ax is None:
         _, ax = plt.subplots(figsize=(4.8, 3.9))
     grid = np.asarray(record["grid"], dtype=float) * unit_scale
-    fc = 100 * (np.asarray(record["damping_factors"]) - 1)
-    fb = 100 * (np.asarray(record["inertance_factors"]) - 1)
+    rows = 100 * (np.asarray(record["row_factors"]) - 1)
+    cols = 100 * (np.asarray(record["column_factors"]) - 1)
+    labels = [f"{ELEMENT_NAMES.get(_axis_element(record, i), '-')} change [%]" for i in (0, 1)]
     sym = f"$J_{record['index'][1:]}$"
     if grid.shape[0] > 1 and grid.shape[1] > 1:
-        cs = ax.contourf(fb, fc, grid, levels=14, cmap="viridis")
-        lines = ax.contour(fb, fc, grid, levels=7, colors="white", linewidths=0.6)
+        cs = ax.contourf(cols, rows, grid, levels=14, cmap="viridis")
+        lines = ax.contour(cols, rows, grid, levels=7, colors="white", linewidths=0.6)
         ax.clabel(lines, fontsize=7, fmt="%.4g")
         bar = ax.figure.colorbar(cs, ax=ax)
         bar.set_label(f"{sym} [{unit}]")
-        ax.set_xlabel("inertance change [%]")
-        ax.set_ylabel("damping change [%]")
-    else:  # one of the two elements is missing: a line
-        x, y = (fb, grid[0]) if grid.shape[0] == 1 else (fc, grid[:, 0])
+        ax.set_xlabel(labels[1])
+        ax.set_ylabel(labels[0])
+    else:  # one element only (or the absorber lacks the other): a line
+        x, y, label = (cols, grid[0], labels[1]) if grid.shape[0] == 1 else (rows, grid[:, 0], labels[0])
         ax.plot(x, y, "o-")
-        ax.set_xlabel("inertance change [%]" if grid.shape[0] == 1 else "damping change [%]")
+        ax.set_xlabel(label)
         ax.set_ylabel(f"{sym} [{unit}]")
         ax.plot([0], [record["optimum"] * unit_scale], "x", color="red", ms=10, mew=2.5, label="optimum")
         ax.set_title(title)
@@ -771,8 +779,8 @@ def sensitivity_panels(records: Mapping[str, Mapping], cases: Sequence[str], let
         quantity = INDICES[rec["index"]]
         slot = rec["slot"]
         varied = " and ".join(
-            name for name, key in (("damping", "damping_factors"), ("inertance", "inertance_factors")) if len(rec[key]) > 1
-        )
+            ELEMENT_NAMES[element] for element, factors in rec["element_factors"].items() if len(factors) > 1
+        ) or "nothing varied"
         title = f"({letter}) ${quantity.tex}$: {varied} of ${SLOT_SYMBOLS[slot]}$ ({rec[slot]['layout']})"
         plot_sensitivity(rec, ax, unit_scale=quantity.scale, unit=quantity.display_unit, title=title)
     fig.tight_layout()

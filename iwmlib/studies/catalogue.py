@@ -15,7 +15,8 @@ study          what                                                        paper
 ``all``        strut and both bushes at once, for J1 and for J3            Sec. 4.3,
                                                                            Table 6
 ``sensitivity`` damping and inertance of the best designs varied +-20 %    Sec. 5,
-               on a grid, stiffness fixed                                  Figs. 6-7
+               on a grid, stiffness fixed (options: any one or two         Figs. 6-7
+               elements, any span)
 =============  ==========================================================  ==========
 
 Where a study has many layout combinations (the bush pairs of ``bushes``,
@@ -51,6 +52,7 @@ from ..model import iwm_model
 from ..networks import LAYOUTS
 from ..optimise import METHODS, algorithm_settings, design_from_record
 from ..parameters import VehicleParameters
+from ..quantities import ELEMENT_NAMES
 from ..road import Road
 from . import summary
 from .engine import Context, default_record, staged, start_point
@@ -182,35 +184,77 @@ def _study_all(ctx: Context) -> list[dict]:
     return staged(ctx, specs, ctx.profile.all_stages)
 
 
-def _factors(profile: Profile) -> list[float]:
-    return [float(f) for f in np.linspace(1.0 - profile.spread, 1.0 + profile.spread, profile.grid)]
+def _factors(span: float, grid: int) -> list[float]:
+    """``grid`` factors evenly spaced over ``1 - span ... 1 + span`` (1.0 exactly in the middle)."""
+    factors = [float(f) for f in np.linspace(1.0 - span, 1.0 + span, grid)]
+    if grid % 2:
+        factors[grid // 2] = 1.0
+    return factors
+
+
+def _check_sensitivity_options(options: Mapping, profile: Profile) -> dict:
+    """The sensitivity study's options, checked and resolved (they enter the run key).
+
+    ``elements``: one or two of ``"k"``, ``"c"``, ``"b"`` (grid rows, then
+    columns); ``span``: relative variation, 0 < span < 1 (0.2 = +-20 %; the
+    profile's ``spread`` by default); ``grid``: odd number of points per
+    axis, >= 3 (the profile's by default).
+    """
+    unknown = [key for key in options if key not in ("elements", "span", "grid")]
+    if unknown:
+        raise ValueError(f"unknown option {unknown[0]!r} of study 'sensitivity'; its options: elements, span, grid")
+    elements = options.get("elements", ("c", "b"))
+    if isinstance(elements, str):
+        elements = [part.strip() for part in elements.split(",") if part.strip()]
+    if not isinstance(elements, Iterable):
+        raise ValueError(f"elements must be one or two of {', '.join(ELEMENT_NAMES)}, got {elements!r}")
+    elements = list(dict.fromkeys(elements))
+    if not 1 <= len(elements) <= 2 or any(e not in ELEMENT_NAMES for e in elements):
+        raise ValueError(f"elements must be one or two of {', '.join(ELEMENT_NAMES)}, got {elements!r}")
+    span = options.get("span")
+    span = profile.spread if span is None else span
+    if isinstance(span, bool) or not isinstance(span, (int, float)) or not 0.0 < span < 1.0:
+        raise ValueError(f"span must be a number with 0 < span < 1 (0.2 = +-20 %), got {span!r}")
+    grid = options.get("grid")
+    grid = profile.grid if grid is None else grid
+    if isinstance(grid, bool) or not isinstance(grid, int) or grid < 3 or grid % 2 == 0:
+        raise ValueError(f"grid must be an odd integer >= 3 (points per axis), got {grid!r}")
+    return {"elements": elements, "span": float(span), "grid": int(grid)}
 
 
 def _sensitivity_case(ctx: Context, case: str, record: dict, slot: str, index: str) -> dict:
-    """Vary damping and inertance of ``slot`` of ``record``'s design on the grid."""
+    """Vary the chosen elements of ``slot`` of ``record``'s design on the grid.
+
+    The grid's rows vary ``elements[0]``, its columns ``elements[1]`` (or
+    nothing: one column); an element the absorber does not have is not
+    varied (its axis is ``[1.0]``).
+    """
+    options = ctx.options
     design = design_from_record(record)
     absorber = design[slot]
-    factors = _factors(ctx.profile)
-    damping = factors if "c" in absorber.values else [1.0]
-    inertance = factors if "b" in absorber.values else [1.0]
+    factors = _factors(options["span"], options["grid"])
+    axes = list(options["elements"]) + [None] * (2 - len(options["elements"]))
+    axis_factors = [factors if element in absorber.values else [1.0] for element in axes]
     evaluator = BatchEvaluator(iwm_model(ctx.params), {slot: absorber.name}, ctx.road, base=design)
-    rows = []
-    for fc in damping:
-        for fb in inertance:
-            values = dict(absorber.values)
-            if "c" in values:
-                values["c"] *= fc
-            if "b" in values:
-                values["b"] *= fb
-            rows.append([values[name.split(".")[1]] for name in evaluator.parameter_names])
-    result = evaluator(np.array(rows))
-    shape = (len(damping), len(inertance))
+    rows_f, cols_f = np.meshgrid(np.array(axis_factors[0]), np.array(axis_factors[1]), indexing="ij")
+    columns = []
+    for name in evaluator.parameter_names:
+        symbol = name.split(".")[1]
+        scale = np.ones_like(rows_f)
+        if symbol == axes[0]:
+            scale = scale * rows_f
+        if symbol == axes[1]:
+            scale = scale * cols_f
+        columns.append(absorber.values[symbol] * scale.ravel())
+    result = evaluator(np.column_stack(columns))
+    shape = rows_f.shape
     grids = {name: getattr(result, name).reshape(shape).tolist() for name in ("J1", "J3", "Jm")}
     grid = np.array(grids[index])
     default = record["default"][index]
     worst = float(grid.max())
     optimum = float(record[index])
     where = np.unravel_index(int(grid.argmax()), shape)
+    varied = {element: axis_factors[i] for i, element in enumerate(axes) if element is not None}
     return {
         "study": ctx.name,
         "case": case,
@@ -222,21 +266,26 @@ def _sensitivity_case(ctx: Context, case: str, record: dict, slot: str, index: s
         "strut": record["strut"],
         "stator_bush": record["stator_bush"],
         "rotor_bush": record["rotor_bush"],
+        "elements": list(options["elements"]),
+        "span": options["span"],
         "factors": factors,
-        "damping_factors": damping,
-        "inertance_factors": inertance,
+        "row_factors": axis_factors[0],
+        "column_factors": axis_factors[1],
+        "element_factors": varied,
         "grid": grids[index],
         "grids": grids,
         "optimum": optimum,
         "default": default,
         "worst": worst,
-        "worst_factors": {"damping": damping[where[0]], "inertance": inertance[where[1]]},
+        "worst_factors": {element: varied[element][where[i]] for i, element in enumerate(axes) if element},
         "worst_change_percent": 100.0 * (worst / optimum - 1.0),
         "improvement_vs_default_percent": 100.0 * (worst / default - 1.0),
         "optimum_improvement_percent": 100.0 * (optimum / default - 1.0),
         "limits": record["limits"],
         "worst_constraint_ratio": {
-            name: float(np.max(np.array(grids[name])) / limit) for name, limit in record["limits"].items() if limit
+            name: float(np.max(np.array(grids[name])) / limit)
+            for name, limit in record["limits"].items()
+            if limit and name in grids
         },
     }
 
@@ -268,12 +317,18 @@ class Study:
         ``summary(records) -> rows`` (see :mod:`iwmlib.studies.summary`).
     description : str
         What it does, and where in the paper.
+    options : callable, optional
+        ``options(given, profile) -> resolved``: checks the study's own
+        options (:func:`run_study`'s ``options``) and fills in their
+        defaults; the resolved options enter the run key. None: the study
+        takes no options.
     """
 
     name: str
     run: Callable[[Context], list[dict]]
     summary: Callable[[Sequence[Mapping]], list[dict]]
     description: str
+    options: Callable[[Mapping, Profile], dict] | None = None
 
 
 #: The studies, in dependency order.
@@ -285,7 +340,13 @@ CATALOGUE: dict[str, Study] = {
         Study("strut", _study_strut, summary.summarise_strut, "strut layouts for J1 and J3 (Sec. 4.1, Table 5)"),
         Study("relaxation", _study_relaxation, summary.summarise_relaxation, "Jm limit relaxed (Sec. 4.2, Fig. 5)"),
         Study("all", _study_all, summary.summarise_all, "all parameters for J1 and J3 (Sec. 4.3, Table 6)"),
-        Study("sensitivity", _study_sensitivity, summary.summarise_sensitivity, "+-20 % grids (Sec. 5, Figs. 6-7)"),
+        Study(
+            "sensitivity",
+            _study_sensitivity,
+            summary.summarise_sensitivity,
+            "grids of +-span of any one or two elements; +-20 % of damping and inertance (Sec. 5, Figs. 6-7)",
+            _check_sensitivity_options,
+        ),
     )
 }
 #: Study names, in dependency order.
@@ -311,6 +372,18 @@ def _check_layouts(layouts: Sequence[str] | None, profile: Profile) -> tuple[str
     return names
 
 
+def _check_options(name: str, options: Mapping | None, profile: Profile) -> dict:
+    """A study's options, checked and resolved; {} for a study that takes none."""
+    if options is not None and not isinstance(options, Mapping):
+        raise ValueError(f"options must be a mapping of option name to value, got {options!r}")
+    check = CATALOGUE[name].options
+    if check is None:
+        if options:
+            raise ValueError(f"study {name!r} takes no options, got {', '.join(options)}")
+        return {}
+    return check(dict(options or {}), profile)
+
+
 def _check_jobs(n_jobs: int | None) -> int:
     if n_jobs is None:
         return os.cpu_count() or 1
@@ -333,6 +406,7 @@ def run_inputs(ctx: Context) -> dict:
         "seed": ctx.seed,
         "layouts": list(ctx.layouts),
         "algorithm": algorithm_settings(),
+        **({"options": dict(ctx.options)} if ctx.options else {}),
     }
 
 
@@ -347,6 +421,7 @@ def _context(
     results_dir: str | os.PathLike,
     progress: bool,
     layouts: Sequence[str] | None,
+    options: Mapping | None = None,
 ) -> Context:
     _check_name(name)
     if profile not in PROFILES:
@@ -369,6 +444,7 @@ def _context(
         results_dir=Path(results_dir),
         progress=progress,
         layouts=_check_layouts(layouts, PROFILE_SETTINGS[profile]),
+        options=_check_options(name, options, PROFILE_SETTINGS[profile]),
     )
 
 
@@ -400,6 +476,7 @@ def run_study(
     results_dir: str | os.PathLike = "results",
     progress: bool = True,
     layouts: Sequence[str] | None = None,
+    options: Mapping | None = None,
 ) -> list[dict]:
     """Run (or resume, or read from the cache) one study.
 
@@ -426,6 +503,13 @@ def run_study(
     layouts : sequence of str, optional
         Override of the profile's layout subset (for every location, and
         for the studies this one depends on).
+    options : mapping, optional
+        The study's own options (they enter the run key; the studies it
+        depends on run with theirs at their defaults). ``sensitivity``:
+        ``elements`` (one or two of ``"k"``, ``"c"``, ``"b"``; default
+        ``["c", "b"]``), ``span`` (relative variation, 0 < span < 1;
+        default the profile's ``spread``, 0.2) and ``grid`` (odd points per
+        axis; default the profile's).
 
     Returns
     -------
@@ -437,13 +521,13 @@ def run_study(
     Raises
     ------
     ValueError
-        For an unknown study, profile, method or layout, or a bad seed or
-        number of jobs.
+        For an unknown study, profile, method or layout, or a bad seed,
+        number of jobs or option.
     OSError
         If the results directory cannot be written and something had to be
         computed or stored.
     """
-    ctx = _context(name, profile, params, road, method, seed, n_jobs, results_dir, progress, layouts)
+    ctx = _context(name, profile, params, road, method, seed, n_jobs, results_dir, progress, layouts, options)
     ctx.results_dir.mkdir(
         parents=True, exist_ok=True
     )  # a path that cannot be a directory fails here, not after the work
@@ -463,6 +547,7 @@ def load_study(
     seed: int = 0,
     results_dir: str | os.PathLike = "results",
     layouts: Sequence[str] | None = None,
+    options: Mapping | None = None,
 ) -> list[dict]:
     """Records of the stored run of a study with exactly these inputs (see :func:`run_study`).
 
@@ -473,7 +558,7 @@ def load_study(
     FileNotFoundError
         If no run with these inputs is stored in ``results_dir``.
     """
-    ctx = _context(name, profile, params, road, method, seed, 1, results_dir, False, layouts)
+    ctx = _context(name, profile, params, road, method, seed, 1, results_dir, False, layouts, options)
     inputs = run_inputs(ctx)
     records = read_run(ctx.results_dir, name, inputs)
     if records is None:

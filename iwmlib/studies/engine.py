@@ -188,6 +188,9 @@ class Context:
         Show progress bars.
     layouts : tuple of str
         Layouts tried at each location.
+    options : dict
+        The study's own options, checked and resolved (see
+        :func:`iwmlib.studies.run_study`); empty for most studies.
     """
 
     name: str
@@ -200,6 +203,7 @@ class Context:
     results_dir: Path
     progress: bool
     layouts: tuple[str, ...]
+    options: dict = field(default_factory=dict)
     profile: Profile = field(init=False)
     recomputed: list = field(init=False, default_factory=list)
 

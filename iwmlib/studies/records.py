@@ -131,7 +131,7 @@ class StudyRecord(OptimisationRecord):
 
 
 class SensitivityRecord(TypedDict):
-    """A grid of the sensitivity study: damping and inertance of one location varied."""
+    """A grid of the sensitivity study: one or two elements of one location varied (by default c and b)."""
 
     study: str
     case: str  # "strut-J1", "strut-J3", "G-Jm", "Y-Jm"
@@ -143,10 +143,13 @@ class SensitivityRecord(TypedDict):
     strut: AbsorberRecord
     stator_bush: AbsorberRecord
     rotor_bush: AbsorberRecord
-    factors: list[float]
-    damping_factors: list[float]
-    inertance_factors: list[float]
-    grid: list[list[float]]  # the index over the grid [SI]
+    elements: list[str]  # the varied element symbols ("k", "c", "b"): grid rows, then columns
+    span: float  # relative variation of each element (0.2 = +-20 %)
+    factors: list[float]  # the factors of each varied element
+    row_factors: list[float]  # factors of elements[0] ([1.0] if the absorber lacks it)
+    column_factors: list[float]  # factors of elements[1] ([1.0] if none or the absorber lacks it)
+    element_factors: dict[str, list[float]]  # {symbol: factors} of each element asked for
+    grid: list[list[float]]  # the index over the grid [SI], rows x columns
     grids: dict[str, list[list[float]]]  # every index over the grid [SI]
     optimum: float  # [SI]
     default: float  # [SI]

@@ -117,7 +117,7 @@ def summarise_sensitivity(records: Sequence[Mapping]) -> list[dict]:
         entry = PAPER_RESULTS.get(f"sensitivity.{rec['case']}")
         rows.append(
             {
-                "label": f"{rec['case']} worst of +-{100 * (rec['factors'][-1] - 1):.0f} %",
+                "label": f"{rec['case']} worst of {'/'.join(rec['elements'])} +-{100 * rec['span']:.0f} %",
                 "case": rec["source_case"],
                 "index": rec["index"],
                 "value": rec["worst"],
