@@ -77,8 +77,10 @@ __all__ = [
     "start_point_from_record",
 ]
 
-#: Indices that can be minimised.
-OBJECTIVES: tuple[str, ...] = ("J1", "J3", "Jm")
+#: Indices that can be minimised (Jm_H2: the full-band gap deformation).
+OBJECTIVES: tuple[str, ...] = ("J1", "J3", "Jm", "Jm_H2")
+#: Indices constrained by default (the paper's three; Jm_H2 only if asked, ``jm_h2_relaxation``).
+_PAPER_INDICES: tuple[str, ...] = ("J1", "J3", "Jm")
 #: Optimisation methods.
 METHODS: tuple[str, ...] = ("fast", "paper")
 #: Indices of a record, SI units: J1 [m/s^2], J3 [N], Jm [m], Jm_H2 [m].
@@ -227,16 +229,17 @@ class Problem:
 
     Parameters
     ----------
-    objective : {"J1", "J3", "Jm"}
-        Index to minimise.
+    objective : {"J1", "J3", "Jm", "Jm_H2"}
+        Index to minimise (Jm_H2: the full-band H2 norm of the gap
+        deformation [m], whose 0-25 Hz counterpart is Jm).
     layouts : mapping of str to str
         Variable locations and their layouts, e.g.
         ``{"stator_bush": "III-2", "rotor_bush": "I-1"}``; locations are
         ``"strut"`` (H), ``"stator_bush"`` (G), ``"rotor_bush"`` (Y).
     relaxation : float or None
         The Jm limit is the default Jm times (1 + relaxation); None removes
-        the Jm constraint. Only for the J1 and J3 objectives (must be 0 for
-        Jm). J1 and J3 limits are their default values.
+        the Jm constraint. Only for the J1, J3 and Jm_H2 objectives (must
+        be 0 for Jm). J1 and J3 limits are their default values.
     params : VehicleParameters
         Vehicle (the reconstructed Table 1 by default).
     road : Road
@@ -246,6 +249,10 @@ class Problem:
     base : Design
         Absorbers of the locations not in ``layouts`` (the benchmark
         dampers by default).
+    jm_h2_relaxation : float or None
+        None (default): Jm_H2 is not constrained. A number: Jm_H2 is held
+        at or below its default value times (1 + jm_h2_relaxation). Not
+        for the Jm_H2 objective.
 
     Raises
     ------
@@ -261,6 +268,7 @@ class Problem:
     road: Road = field(default_factory=Road)
     bounds: Bounds = field(default_factory=Bounds)
     base: Design = field(default_factory=Design)
+    jm_h2_relaxation: float | None = None
 
     def __post_init__(self) -> None:
         if self.objective not in OBJECTIVES:
@@ -284,6 +292,13 @@ class Problem:
         if self.objective == "Jm" and relaxation != 0.0:
             raise ValueError("relaxation raises the Jm limit; it must be 0 when the objective is Jm")
         object.__setattr__(self, "relaxation", relaxation)
+        jm_h2 = self.jm_h2_relaxation
+        if jm_h2 is not None:
+            if isinstance(jm_h2, bool) or not isinstance(jm_h2, (int, float)) or not math.isfinite(jm_h2) or jm_h2 < 0:
+                raise ValueError(f"jm_h2_relaxation must be a finite number >= 0 or None, got {jm_h2!r}")
+            if self.objective == "Jm_H2":
+                raise ValueError("jm_h2_relaxation raises the Jm_H2 limit; it must be None when the objective is Jm_H2")
+            object.__setattr__(self, "jm_h2_relaxation", float(jm_h2))
         for name, cls in (("params", VehicleParameters), ("road", Road), ("bounds", Bounds), ("base", Design)):
             if not isinstance(getattr(self, name), cls):
                 raise ValueError(f"{name} must be a {cls.__name__}, got {getattr(self, name)!r}")
@@ -293,8 +308,9 @@ class Problem:
 
     @property
     def constraints(self) -> tuple[str, ...]:
-        """Constrained indices (the other two, without Jm if its limit is removed)."""
-        return tuple(i for i in OBJECTIVES if i != self.objective and not (i == "Jm" and self.relaxation is None))
+        """Constrained indices: the other paper indices (without Jm if its limit is removed), and Jm_H2 if asked."""
+        paper = tuple(i for i in _PAPER_INDICES if i != self.objective and not (i == "Jm" and self.relaxation is None))
+        return paper + (("Jm_H2",) if self.jm_h2_relaxation is not None else ())
 
     @property
     def parameter_names(self) -> tuple[str, ...]:
@@ -330,6 +346,8 @@ class Problem:
             "road": {"speed": self.road.speed, "kappa": self.road.kappa},
             "bounds": self.bounds.as_dict(),
             "base": self.base.as_record(),
+            # only when set, so that the cache keys of the paper's problems are unchanged
+            **({"jm_h2_relaxation": self.jm_h2_relaxation} if self.jm_h2_relaxation is not None else {}),
         }
 
 
@@ -378,7 +396,10 @@ class _Search:
     def __init__(self, problem: Problem) -> None:
         self.problem = problem
         model = problem.model()
-        self.evaluator = BatchEvaluator(model, problem.layouts, problem.road, base=problem.base)
+        self.with_jm_h2 = "Jm_H2" in (problem.objective, *problem.constraints)
+        self.evaluator = BatchEvaluator(
+            model, problem.layouts, problem.road, base=problem.base, with_jm_h2=self.with_jm_h2
+        )
         self.names = self.evaluator.parameter_names
         variables = problem.variables
         self.columns = [variables.index(n) if n in variables else -1 for n in self.names]
@@ -389,6 +410,8 @@ class _Search:
         self.limits = {i: self.default[i] for i in problem.constraints}
         if "Jm" in self.limits:
             self.limits["Jm"] *= 1.0 + problem.relaxation
+        if "Jm_H2" in self.limits:
+            self.limits["Jm_H2"] *= 1.0 + problem.jm_h2_relaxation
         self.evaluations = 0
         self.limit_evaluations: int | None = None
         self.best_x: np.ndarray | None = None
@@ -417,7 +440,7 @@ class _Search:
             warnings.simplefilter("ignore", RuntimeWarning)
             res = self.evaluator(self.element_values(X))
         self.evaluations += len(X)
-        values = {"J1": res.J1, "J3": res.J3, "Jm": res.Jm}
+        values = {"J1": res.J1, "J3": res.J3, "Jm": res.Jm, "Jm_H2": res.Jm_H2}
         with np.errstate(all="ignore"):
             obj = np.log10(values[self.problem.objective] / self.default[self.problem.objective])
             cons = np.column_stack(
@@ -754,9 +777,10 @@ def _verify(problem: Problem, design: Design, limits: Mapping[str, float]) -> tu
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
         other = evaluate(design, model, problem.road, method="state-space")
-    diffs = [abs(getattr(other, i) - getattr(exact, i)) / abs(getattr(exact, i)) for i in ("J1", "J3", "Jm")]
+    checked = _PAPER_INDICES + (("Jm_H2",) if "Jm_H2" in (problem.objective, *problem.constraints) else ())
+    diffs = [abs(getattr(other, i) - getattr(exact, i)) / abs(getattr(exact, i)) for i in checked]
     disagreement = max(diffs) if all(math.isfinite(d) for d in diffs) else math.inf
-    ok = all(math.isfinite(getattr(exact, i)) for i in ("J1", "J3", "Jm"))
+    ok = all(math.isfinite(getattr(exact, i)) for i in checked)
     ok = ok and all(getattr(exact, i) <= limit for i, limit in limits.items())
     return exact, disagreement, ok
 
@@ -786,7 +810,9 @@ def _choose(problem: Problem, search: _Search):
 
 def _record(problem: Problem, design: Design, indices: Indices, search: _Search) -> dict:
     values = indices.as_dict()
-    limits = {i: search.limits.get(i) for i in ("J1", "J3", "Jm")}
+    limits = {i: search.limits.get(i) for i in _PAPER_INDICES}
+    if "Jm_H2" in search.limits:
+        limits["Jm_H2"] = search.limits["Jm_H2"]
     slacks = {i: limit - values[i] for i, limit in search.limits.items()}
     return {
         "objective": problem.objective,

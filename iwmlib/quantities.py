@@ -107,7 +107,7 @@ INDICES: dict[str, Quantity] = {
 #: Index names, in display order.
 INDEX_NAMES: tuple[str, ...] = tuple(INDICES)
 #: Indices an optimisation can minimise.
-OBJECTIVES: tuple[str, ...] = ("J1", "J3", "Jm")
+OBJECTIVES: tuple[str, ...] = ("J1", "J3", "Jm", "Jm_H2")
 
 #: Outputs of a model's realisation (response to road velocity), with units.
 OUTPUTS: dict[str, Quantity] = {

@@ -96,6 +96,9 @@ def test_bad_budget(field, value):
         (("Jm", {"strut": "I-1"}), {"relaxation": 0.5}, "must be 0 when the objective is Jm"),
         (("Jm", {"strut": "I-1"}), {"relaxation": None}, "must be 0 when the objective is Jm"),
         (("J1", {"strut": "I-1"}), {"params": {"m1": 3}}, "params must be a VehicleParameters"),
+        (("J1", {"strut": "I-1"}), {"jm_h2_relaxation": -1.0}, "jm_h2_relaxation must be a finite number >= 0"),
+        (("J1", {"strut": "I-1"}), {"jm_h2_relaxation": True}, "jm_h2_relaxation must be a finite number"),
+        (("Jm_H2", {"strut": "I-1"}), {"jm_h2_relaxation": 0.0}, "must be None when the objective is Jm_H2"),
     ],
 )
 def test_bad_problem(args, kwargs, message):
@@ -216,6 +219,24 @@ def test_reported_result_meets_constraints_independently(objective, layouts, rel
     assert set(rec["slacks"]) == set(problem.constraints)
     assert rec["crosscheck_rel_diff"] < opt.CROSSCHECK_RTOL
     assert rec[objective] == getattr(evaluate(res.design), objective)
+
+
+def test_full_band_gap_as_objective_and_as_constraint():
+    """Jm_H2 can be minimised (J1, J3 held; Jm free with relaxation=None) and held (jm_h2_relaxation)."""
+    default = iwmlib.default_indices()
+    bushes = {"stator_bush": "I-1", "rotor_bush": "I-1"}
+    minimised = Problem("Jm_H2", bushes, None)
+    assert minimised.constraints == ("J1", "J3")
+    rec = optimise(minimised, "fast", SMALL).record
+    assert rec["objective"] == "Jm_H2" and rec["Jm_H2"] < default.Jm_H2 and rec["feasible"]
+    assert rec["limits"] == {"J1": default.J1, "J3": default.J3, "Jm": None}
+    held = Problem("Jm", bushes, jm_h2_relaxation=0.0)
+    assert held.constraints == ("J1", "J3", "Jm_H2") and held.as_dict()["jm_h2_relaxation"] == 0.0
+    rec = optimise(held, "fast", SMALL).record
+    assert rec["limits"]["Jm_H2"] == default.Jm_H2 and rec["Jm_H2"] <= default.Jm_H2 and rec["feasible"]
+    assert rec["crosscheck_rel_diff"] < opt.CROSSCHECK_RTOL
+    # the paper's problems keep their inputs, hence their cache keys
+    assert "jm_h2_relaxation" not in Problem("Jm", bushes).as_dict()
 
 
 def test_infeasible_best_is_never_reported(monkeypatch):

@@ -34,7 +34,7 @@ def quick(tmp_path_factory):
 
 def test_every_study_writes_its_records(quick):
     results, records = quick
-    assert STUDIES == ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity") and PROFILES == (
+    assert STUDIES == ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity", "fullband") and PROFILES == (
         "quick",
         "full",
     )
@@ -50,7 +50,7 @@ def test_every_study_writes_its_records(quick):
 
 def test_optimisation_records_are_feasible_and_complete(quick):
     _, records = quick
-    for name in ("bushes", "jm_all", "strut", "relaxation", "all"):
+    for name in ("bushes", "jm_all", "strut", "relaxation", "all", "fullband"):
         for rec in records[name]:
             assert rec["feasible"] and all(s >= 0 for s in rec["slacks"].values()), rec["case"]
             for slot in ("strut", "stator_bush", "rotor_bush"):
@@ -94,6 +94,36 @@ def test_all_study_screens_every_combination(quick):
         assert len(refine) == QUICK.all_stages[-1].keep
         top = min(screen, key=lambda r: r[objective])
         assert refine[0]["case"] == top["case"] and refine[0][objective] <= top[objective]
+
+
+def test_fullband_study(quick):
+    from iwmlib.studies.records import FULLBAND_H2_HELD, FULLBAND_MIN_H2
+
+    _, records = quick
+    recs = records["fullband"]
+    default = recs[0]["default"]
+    by_problem = {name: [r for r in recs if r["problem"] == name] for name in (FULLBAND_MIN_H2, FULLBAND_H2_HELD)}
+    assert sum(map(len, by_problem.values())) == len(recs)
+    for mine in by_problem.values():
+        # the bush study (damper, single, every pair) and the all-parameter study, for each problem
+        groups = {r["group"] for r in mine}
+        assert {"damper", "single", "pair", "pair 1"} <= groups
+        screened = {r["case"] for r in mine if r["group"] == "pair" and r["stage"] == "screen"}
+        assert len(screened) == len(LAYOUTS) ** 2 - 1
+        assert sum(r["group"].startswith("pair ") for r in mine) == len(LAYOUTS) * min(3, len(screened))
+        for rec in mine:
+            assert rec["Jm_H2_check"]["ok"] and rec["Jm_H2_check"]["method"] == "state-space", rec["case"]
+            assert rec["limits"]["J1"] == default["J1"] and rec["limits"]["J3"] == default["J3"]
+            assert rec["J1"] <= default["J1"] and rec["J3"] <= default["J3"]
+    for rec in by_problem[FULLBAND_MIN_H2]:
+        assert rec["objective"] == "Jm_H2" and rec["limits"]["Jm"] is None and "Jm_H2" not in rec["limits"]
+    for rec in by_problem[FULLBAND_H2_HELD]:
+        assert rec["objective"] == "Jm" and rec["limits"]["Jm_H2"] == default["Jm_H2"]
+        assert rec["Jm_H2"] <= default["Jm_H2"] and "Jm_H2" in rec["slacks"]
+    top = best(by_problem[FULLBAND_MIN_H2], objective="Jm_H2")
+    assert top["Jm_H2"] < default["Jm_H2"] and top["group"].startswith("pair ")
+    held = best(by_problem[FULLBAND_H2_HELD], objective="Jm")
+    assert held["Jm"] < default["Jm"]
 
 
 def test_stage_selection():

@@ -14,6 +14,9 @@ study          what                                                        paper
                raised 0 %, 5 %, ..., 100 %, and removed                    Figure 5
 ``all``        strut and both bushes at once, for J1 and for J3            Sec. 4.3,
                                                                            Table 6
+``fullband``   beyond the paper: the ``bushes`` and ``jm_all`` studies      --
+               (a) minimising the full-band gap Jm_H2 with J1, J3 held,
+               (b) minimising Jm with J1, J3 and Jm_H2 held
 ``sensitivity`` damping and inertance of the best designs varied +-20 %    Sec. 5,
                on a grid, stiffness fixed (options: any one or two         Figs. 6-7
                elements, any span)
@@ -39,7 +42,9 @@ one, and a summary function).
 
 from __future__ import annotations
 
+import math
 import os
+import warnings
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -47,10 +52,10 @@ from pathlib import Path
 import numpy as np
 
 from .._validation import check_seed
-from ..indices import BatchEvaluator
+from ..indices import BatchEvaluator, evaluate
 from ..model import iwm_model
 from ..networks import LAYOUTS
-from ..optimise import METHODS, algorithm_settings, design_from_record
+from ..optimise import CROSSCHECK_RTOL, METHODS, Problem, algorithm_settings, design_from_record
 from ..parameters import VehicleParameters
 from ..quantities import ELEMENT_NAMES
 from ..road import Road
@@ -59,6 +64,8 @@ from .engine import Context, default_record, staged, start_point
 from .profiles import PROFILE_SETTINGS, PROFILES, Profile
 from .records import (
     BUSHES,
+    FULLBAND_H2_HELD,
+    FULLBAND_MIN_H2,
     GROUP_ALL,
     GROUP_DAMPER,
     GROUP_PAIR,
@@ -80,13 +87,14 @@ __all__ = ["Study", "CATALOGUE", "STUDIES", "run_inputs", "run_study", "load_stu
 # the studies
 
 
-def _study_bushes(ctx: Context) -> list[dict]:
+def _bush_records(ctx: Context, problem_of: Callable[[Mapping[str, str]], Problem], what: str = "") -> list[dict]:
+    """Optimise the bushes (damper bushes, single inerter bushes, every pair), problem ``problem_of(layouts)``."""
     layouts = ctx.layouts
     default = default_record()
     full = []
     for group, slots in ((GROUP_DAMPER, ("stator_bush",)), (GROUP_DAMPER, ("rotor_bush",)), (GROUP_DAMPER, BUSHES)):
         lay = {slot: "I-1" for slot in slots}
-        problem = ctx.problem("Jm", lay)
+        problem = problem_of(lay)
         full.append(
             ctx.task(
                 {"case": case_label(lay), "group": group, "stage": STAGE_FULL},
@@ -102,11 +110,11 @@ def _study_bushes(ctx: Context) -> list[dict]:
                 full.append(
                     ctx.task(
                         {"case": case_label(lay), "group": GROUP_SINGLE, "stage": STAGE_FULL},
-                        ctx.problem("Jm", lay),
+                        problem_of(lay),
                         ctx.profile.budget,
                     )
                 )
-    records = ctx.run(full, "damper and single bushes")
+    records = ctx.run(full, what + "damper and single bushes")
     by_case = {rec["case"]: rec for rec in records}
     specs = []
     for g in layouts:
@@ -114,7 +122,7 @@ def _study_bushes(ctx: Context) -> list[dict]:
             if (g, y) == ("I-1", "I-1"):
                 continue  # the damper pair above
             lay = {"stator_bush": g, "rotor_bush": y}
-            problem = ctx.problem("Jm", lay)
+            problem = problem_of(lay)
             singles = [
                 by_case.get(case_label({"stator_bush": g})),
                 by_case.get(case_label({"rotor_bush": y})),
@@ -124,8 +132,16 @@ def _study_bushes(ctx: Context) -> list[dict]:
     return records + staged(ctx, specs, ctx.profile.pair_stages)
 
 
-def _study_jm_all(ctx: Context) -> list[dict]:
-    pairs = sorted(best_by_pair(_dependency(ctx, "bushes"), GROUP_PAIR).values(), key=lambda rec: rec["Jm"])[:3]
+def _study_bushes(ctx: Context) -> list[dict]:
+    return _bush_records(ctx, lambda lay: ctx.problem("Jm", lay))
+
+
+def _all_parameter_records(
+    ctx: Context, bushes: Sequence[dict], problem_of: Callable[[Mapping[str, str]], Problem], what: str = ""
+) -> list[dict]:
+    """Every strut layout with each of the three best bush pairs of ``bushes`` (by their objective)."""
+    objective = problem_of({"strut": "I-1"}).objective
+    pairs = sorted(best_by_pair(bushes, GROUP_PAIR, objective).values(), key=lambda rec: rec[objective])[:3]
     default = default_record()
     tasks = []
     for rank, pair in enumerate(pairs, start=1):
@@ -135,10 +151,86 @@ def _study_jm_all(ctx: Context) -> list[dict]:
                 "stator_bush": pair["stator_bush"]["layout"],
                 "rotor_bush": pair["rotor_bush"]["layout"],
             }
-            problem = ctx.problem("Jm", lay)
+            problem = problem_of(lay)
             labels = {"case": case_label(lay), "group": pair_rank_group(rank), "stage": STAGE_FULL}
             tasks.append(ctx.task(labels, problem, ctx.profile.budget, [start_point(problem, [pair, default])]))
-    return ctx.run(tasks, "all parameters")
+    return ctx.run(tasks, what + "all parameters")
+
+
+def _study_jm_all(ctx: Context) -> list[dict]:
+    return _all_parameter_records(ctx, _dependency(ctx, "bushes"), lambda lay: ctx.problem("Jm", lay))
+
+
+#: The problems of the ``fullband`` study: name -> (objective, Jm relaxation, Jm_H2 relaxation).
+FULLBAND_PROBLEMS: dict[str, tuple[str, float | None, float | None]] = {
+    FULLBAND_MIN_H2: ("Jm_H2", None, None),  # J1, J3 held; Jm free
+    FULLBAND_H2_HELD: ("Jm", 0.0, 0.0),  # J1, J3 and Jm_H2 held
+}
+
+
+#: Largest relative disagreement of the exact rational H2 solve with the polynomial route's Jm_H2.
+EXACT_RTOL = 1e-9
+
+
+def _exact_jm_h2(design, params: VehicleParameters, road: Road) -> float:
+    """Jm_H2 [m] of ``design`` by an exact rational H2 solve of its gap transfer function."""
+    from ..indices.rational import h2_squared_exact
+
+    model = iwm_model(params)
+    layouts = {slot: design[slot].tree for slot in model.slots}
+    values = {slot: design[slot].values for slot in model.slots}
+    polys = BatchEvaluator(model, layouts, road, base=design, with_jm_h2=True).polynomials(values)
+    den = polys["den"][0]
+    gap = polys["gap"][0][: len(den) - 1]
+    return float(road.h2_scale * math.sqrt(h2_squared_exact([gap], den)[0]))
+
+
+def jm_h2_check(record: Mapping, params: VehicleParameters, road: Road) -> dict:
+    """Jm_H2 of a record's design by a second method, against the record's (polynomial-route) value.
+
+    The second method is the state-space route (Lyapunov equation,
+    :func:`iwmlib.indices.evaluate` with ``method="state-space"``). Where it
+    disagrees by more than :data:`~iwmlib.optimise.CROSSCHECK_RTOL` (its
+    float64 solve loses digits when the gap response nearly cancels, i.e.
+    on the very designs with a tiny Jm_H2), the H2 norm of the same gap
+    transfer function is also solved in exact rational arithmetic, which
+    must agree to :data:`EXACT_RTOL`.
+
+    Returns
+    -------
+    dict
+        ``method`` ("state-space"), ``Jm_H2`` [m] and ``rel_diff`` of that
+        method; ``exact_Jm_H2`` [m] and ``exact_rel_diff`` where the exact
+        solve was needed (else None); ``ok``: one of the two agrees.
+    """
+    design = design_from_record(record)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        other = evaluate(design, iwm_model(params), road, method="state-space").Jm_H2
+    value = record["Jm_H2"]
+    diff = abs(other - value) / abs(value)
+    out = {"method": "state-space", "Jm_H2": other, "rel_diff": diff, "exact_Jm_H2": None, "exact_rel_diff": None}
+    ok = diff <= CROSSCHECK_RTOL
+    if not ok:
+        exact = _exact_jm_h2(design, params, road)
+        out["exact_Jm_H2"], out["exact_rel_diff"] = exact, abs(exact - value) / abs(value)
+        ok = out["exact_rel_diff"] <= EXACT_RTOL
+    out["ok"] = bool(ok)
+    return out
+
+
+def _study_fullband(ctx: Context) -> list[dict]:
+    records = []
+    for name, (objective, relaxation, jm_h2) in FULLBAND_PROBLEMS.items():
+
+        def problem_of(lay, objective=objective, relaxation=relaxation, jm_h2=jm_h2):
+            return Problem(objective, dict(lay), relaxation, ctx.params, ctx.road, jm_h2_relaxation=jm_h2)
+
+        bushes = _bush_records(ctx, problem_of, f"{name}: ")
+        every = _all_parameter_records(ctx, bushes, problem_of, f"{name}: ")
+        for rec in bushes + every:
+            records.append({**rec, "problem": name, "Jm_H2_check": jm_h2_check(rec, ctx.params, ctx.road)})
+    return records
 
 
 def _study_strut(ctx: Context) -> list[dict]:
@@ -346,6 +438,12 @@ CATALOGUE: dict[str, Study] = {
             summary.summarise_sensitivity,
             "grids of +-span of any one or two elements; +-20 % of damping and inertance (Sec. 5, Figs. 6-7)",
             _check_sensitivity_options,
+        ),
+        Study(
+            "fullband",
+            _study_fullband,
+            summary.summarise_fullband,
+            "beyond the paper: the bushes and all parameters for the full-band gap Jm_H2",
         ),
     )
 }

@@ -28,6 +28,10 @@ __all__ = [
     "GROUP_STRUT",
     "GROUP_RELAXATION",
     "GROUP_ALL",
+    "FULLBAND_MIN_H2",
+    "FULLBAND_H2_HELD",
+    "ALL_PARAMETER_GROUP_PREFIX",
+    "FullbandRecord",
     "pair_rank_group",
     "STAGE_FULL",
     "STAGE_SCREEN",
@@ -59,6 +63,13 @@ GROUP_STRUT = "strut"
 GROUP_RELAXATION = "relaxation"
 GROUP_ALL = "all"
 
+#: Problems of the ``fullband`` study: (a) the full-band gap Jm_H2 minimised with J1, J3 held at their
+#: defaults (Jm free); (b) the paper's Jm minimised with J1, J3 and also Jm_H2 held at their defaults.
+FULLBAND_MIN_H2 = "min Jm_H2"
+FULLBAND_H2_HELD = "min Jm, Jm_H2 held"
+#: Groups of the all-parameter designs (the strut with the k-th best bush pair, :func:`pair_rank_group`).
+ALL_PARAMETER_GROUP_PREFIX = "pair "
+
 #: Stages: a single full-budget optimisation; the screening, shortlist and refining stages.
 STAGE_FULL = "full"
 STAGE_SCREEN = "screen"
@@ -71,7 +82,7 @@ BUSHES: tuple[str, ...] = ("stator_bush", "rotor_bush")
 
 def pair_rank_group(rank: int) -> str:
     """Group of the all-parameter Jm study built on the ``rank``-th best bush pair (``"pair 1"``)."""
-    return f"{GROUP_PAIR} {rank}"
+    return f"{ALL_PARAMETER_GROUP_PREFIX}{rank}"
 
 
 class AbsorberRecord(TypedDict, total=False):
@@ -128,6 +139,24 @@ class StudyRecord(OptimisationRecord):
     stage: str  # one of the STAGE_* constants
     profile: str
     key: str  # cache key of the optimisation
+
+
+class Jm_H2Check(TypedDict):
+    """Jm_H2 of a design by a second method (the state-space Lyapunov route)."""
+
+    method: str  # "state-space"
+    Jm_H2: float  # [m]
+    rel_diff: float  # |second - polynomial| / polynomial [relative]
+    exact_Jm_H2: float | None  # [m], exact rational H2 solve, where the state-space route disagreed
+    exact_rel_diff: float | None  # [relative]
+    ok: bool  # rel_diff <= iwmlib.optimise.CROSSCHECK_RTOL, or exact_rel_diff <= 1e-9
+
+
+class FullbandRecord(StudyRecord):
+    """A record of the ``fullband`` study: a study record, its problem and the second-method Jm_H2."""
+
+    problem: str  # FULLBAND_MIN_H2 or FULLBAND_H2_HELD
+    Jm_H2_check: Jm_H2Check
 
 
 class SensitivityRecord(TypedDict):
@@ -258,13 +287,15 @@ def best_pair(records: Iterable[Mapping]) -> dict:
     return best(records, "Jm", {"group": GROUP_PAIR})
 
 
-def best_by_pair(records: Iterable[Mapping], group: str | None = None) -> dict[tuple[str, str], dict]:
-    """Lowest-Jm feasible record of each (G, Y) layout pair."""
+def best_by_pair(
+    records: Iterable[Mapping], group: str | None = None, index: str = "Jm"
+) -> dict[tuple[str, str], dict]:
+    """Feasible record of each (G, Y) layout pair with the lowest ``index`` (Jm by default)."""
     found: dict[tuple[str, str], dict] = {}
     for rec in records:
         if rec["feasible"] and (group is None or rec.get("group") == group):
             pair = (rec["stator_bush"]["layout"], rec["rotor_bush"]["layout"])
-            if pair not in found or rec["Jm"] < found[pair]["Jm"]:
+            if pair not in found or rec[index] < found[pair][index]:
                 found[pair] = rec
     return found
 

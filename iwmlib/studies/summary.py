@@ -11,12 +11,27 @@ from collections.abc import Mapping, Sequence
 
 from ..paper import PAPER_RESULTS
 from ..quantities import INDICES
-from .records import BUSHES, best_damper, best_pair, best_single, case_label, find_best, relaxation_curve
+from .records import (
+    ALL_PARAMETER_GROUP_PREFIX,
+    BUSHES,
+    FULLBAND_H2_HELD,
+    FULLBAND_MIN_H2,
+    GROUP_DAMPER,
+    GROUP_PAIR,
+    best_damper,
+    best_pair,
+    best_single,
+    case_label,
+    find_best,
+    optimised_slots,
+    relaxation_curve,
+)
 
 __all__ = [
     "summary_row",
     "summarise_bushes",
     "summarise_jm_all",
+    "summarise_fullband",
     "summarise_strut",
     "summarise_relaxation",
     "summarise_all",
@@ -66,6 +81,30 @@ def summarise_bushes(records: Sequence[Mapping]) -> list[dict]:
     rec = _maybe(best_pair, records)
     if rec:
         rows.append(summary_row("best bush pair", rec, "bushes.inerter_best"))
+    return rows
+
+
+def summarise_fullband(records: Sequence[Mapping]) -> list[dict]:
+    """For each problem of the ``fullband`` study: damper bushes, best bush pair, best all-parameter design.
+
+    Each row gives the problem's objective; a second row gives the other gap index (Jm or Jm_H2).
+    """
+    rows = []
+    for problem in (FULLBAND_MIN_H2, FULLBAND_H2_HELD):
+        mine = [rec for rec in records if rec.get("problem") == problem]
+        if not mine:
+            continue
+        objective = mine[0]["objective"]
+        other = "Jm" if objective == "Jm_H2" else "Jm_H2"
+        for label, where in (
+            ("damper G+Y", lambda r: r["group"] == GROUP_DAMPER and optimised_slots(r) == list(BUSHES)),
+            ("best bush pair", {"group": GROUP_PAIR}),
+            ("all parameters", lambda r: r["group"].startswith(ALL_PARAMETER_GROUP_PREFIX)),
+        ):
+            rec = find_best(mine, objective=objective, where=where)
+            if rec:
+                rows.append(summary_row(f"{problem}: {label}", rec))
+                rows.append(summary_row(f"{problem}: {label} ({other})", rec, index=other))
     return rows
 
 
