@@ -16,6 +16,10 @@ parts:
       - file: book/chapters/08_road_simulation
       - file: book/chapters/09_explorer
       - file: book/live-explorer
+  - caption: Beyond the paper
+    numbered: false
+    chapters:
+      - file: book/chapters/10_fullband
   - caption: About the results
     chapters:
       - file: book/reproducibility

@@ -1,4 +1,4 @@
-"""The chapters of the book: one notebook per section of the paper, in dependency order."""
+"""The chapters of the book: one notebook per section of the paper (then "Beyond the paper"), in dependency order."""
 
 from __future__ import annotations
 
@@ -49,6 +49,7 @@ CHAPTERS: tuple[Chapter, ...] = (
     Chapter("sensitivity", "07_sensitivity", "sensitivity, Figures 6 and 7"),
     Chapter("road", "08_road_simulation", "time-domain road simulation and PSDs"),
     Chapter("explorer", "09_explorer", "interactive explorer"),
+    Chapter("fullband", "10_fullband", "beyond the paper: the full-band gap Jm_H2"),
 )
 
 _ALIASES = {"benchmark": "model", "bush": "bushes", "all_jm": "jm_all", "simulation": "road", "sensitivities": "sensitivity"}

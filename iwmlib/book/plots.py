@@ -739,6 +739,51 @@ def plot_sensitivity(record: Mapping, ax=None, *, unit_scale: float = 1.0, unit:
     return ax
 
 
+def plot_gap_psds(
+    designs: Mapping[str, Design],
+    model: LumpedModel,
+    road,
+    band_hz: float = 25.0,
+    f_hz=None,
+    figsize=(7.5, 4.2),
+):
+    """One-sided analytic PSDs of the gap deformation of several designs, with the Jm band marked.
+
+    Parameters
+    ----------
+    designs : mapping of str to Design
+        Label -> design.
+    model : LumpedModel
+    road : Road
+        Speed [m/s] and roughness [m^3/cycle].
+    band_hz : float
+        Upper end of the Jm band [Hz] (25 Hz in the paper); drawn as a line.
+    f_hz : array_like, optional
+        Frequencies [Hz]; 0.1-1000 Hz, log-spaced, by default.
+
+    Returns
+    -------
+    matplotlib Figure
+        Gap PSD [µm²/Hz] against frequency [Hz], log-log.
+    """
+    import matplotlib.pyplot as plt
+
+    from ..spectra import analytic_psd
+
+    f = np.geomspace(0.1, 1000.0, 3000) if f_hz is None else np.asarray(f_hz, dtype=float)
+    fig, ax = plt.subplots(figsize=figsize)
+    for label, design in designs.items():
+        ax.loglog(f, analytic_psd(design, model, road, f)["gap"] * 1e12, label=label)
+    ax.axvline(band_hz, color="0.4", ls="--", lw=1)
+    ax.text(band_hz * 1.08, 0.97, f"{band_hz:g} Hz: end of the $J_m$ band", transform=ax.get_xaxis_transform(),
+            va="top", fontsize=8, color="0.3")
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("gap deformation PSD [µm²/Hz]")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
 def model_figure(model: LumpedModel, figsize=(5.0, 5.6)):
     """A figure with the schematic of one model (:func:`draw_model`)."""
     import matplotlib.pyplot as plt

@@ -384,6 +384,25 @@ def results_table(
     return Table(header, rows, caption, note, align)
 
 
+def fullband_table(optima: Sequence[Mapping], caption: str = "", note: str = "") -> Table:
+    """Optima of the ``fullband`` chapter (:func:`iwmlib.studies.records.fullband_optima`): Jm and Jm_H2 side by side.
+
+    Columns: problem, design, optimised absorbers, J1 [m/s²], J3 [N], Jm and
+    Jm_H2 [µm] with their change against the default, active constraints.
+    """
+    header = ["problem", "design", "optimised absorbers", "$J_1$ [m/s²]", "$J_3$ [N]", "$J_m$ [µm]",
+              "$J_{m,H_2}$ [µm]", "active constraints"]
+    rows = []
+    for item in optima:
+        rec = item["record"]
+        gap = [
+            f"{fmt(INDICES[i].display(rec[i]))} ({percent(rec['improvement'][i])})" for i in ("Jm", "Jm_H2")
+        ]
+        active = ", ".join(f"${INDICES[a].tex}$" for a in rec.get("active_constraints") or []) or "none"
+        rows.append([item["problem"], item["design"], design_text(rec), fmt(rec["J1"]), fmt(rec["J3"]), *gap, active])
+    return Table(header, rows, caption, note, "lllrrrrl")
+
+
 #: The paper's stated total unsprung mass (Sec. 2.2; an input, not a result) [kg].
 UNSPRUNG_STATED = 130.0
 

@@ -49,6 +49,8 @@ __all__ = [
     "best_by_pair",
     "relaxation_curve",
     "relaxation_reach",
+    "FULLBAND_PAPER",
+    "fullband_optima",
 ]
 
 #: Version of the study result files (:mod:`iwmlib.studies.store`) and of these records.
@@ -67,6 +69,8 @@ GROUP_ALL = "all"
 #: defaults (Jm free); (b) the paper's Jm minimised with J1, J3 and also Jm_H2 held at their defaults.
 FULLBAND_MIN_H2 = "min Jm_H2"
 FULLBAND_H2_HELD = "min Jm, Jm_H2 held"
+#: Label of the paper's own Jm problem (J1, J3 held; Jm_H2 free) among the ``fullband`` optima.
+FULLBAND_PAPER = "paper: min Jm"
 #: Groups of the all-parameter designs (the strut with the k-th best bush pair, :func:`pair_rank_group`).
 ALL_PARAMETER_GROUP_PREFIX = "pair "
 
@@ -326,3 +330,42 @@ def relaxation_reach(records: Iterable[Mapping], objective: str, tolerance_pp: f
     reach = min((r for r in finite if r["improvement"][objective] <= target), key=lambda r: r["relaxation"])
     removed = next((r for r in curve if r["relaxation"] is None), None)
     return {"best": top, "reach": reach, "removed": removed}
+
+
+def fullband_optima(fullband: Sequence[Mapping], bushes: Sequence[Mapping], jm_all: Sequence[Mapping]) -> list[dict]:
+    """The optima the ``fullband`` chapter compares, for each problem: damper bushes, best pair, all parameters.
+
+    Problems: the paper's (:data:`FULLBAND_PAPER`: ``bushes`` and ``jm_all``
+    records, Jm minimised, J1 and J3 held), then :data:`FULLBAND_MIN_H2`
+    and :data:`FULLBAND_H2_HELD` (``fullband`` records).
+
+    Returns
+    -------
+    list of dict
+        ``{"problem": str, "design": str, "record": dict}``; a design
+        without a feasible record is left out.
+    """
+    out = []
+    sources = {
+        FULLBAND_PAPER: (list(bushes), list(jm_all)),
+        FULLBAND_MIN_H2: ([r for r in fullband if r.get("problem") == FULLBAND_MIN_H2],) * 2,
+        FULLBAND_H2_HELD: ([r for r in fullband if r.get("problem") == FULLBAND_H2_HELD],) * 2,
+    }
+    for problem, (bush_recs, all_recs) in sources.items():
+        if not bush_recs:
+            continue
+        objective = bush_recs[0]["objective"]
+
+        def damper_pair(r: Mapping) -> bool:
+            return r.get("group") == GROUP_DAMPER and optimised_slots(r) == list(BUSHES)
+
+        queries = (
+            ("damper bushes", bush_recs, damper_pair),
+            ("best bush pair", bush_recs, {"group": GROUP_PAIR}),
+            ("all parameters", all_recs, lambda r: str(r.get("group", "")).startswith(ALL_PARAMETER_GROUP_PREFIX)),
+        )
+        for design, recs, where in queries:
+            rec = find_best(recs, objective=objective, where=where)
+            if rec is not None:
+                out.append({"problem": problem, "design": design, "record": rec})
+    return out
