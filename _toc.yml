@@ -20,6 +20,7 @@ parts:
     numbered: false
     chapters:
       - file: book/chapters/10_fullband
+      - file: book/chapters/11_pareto
   - caption: About the results
     chapters:
       - file: book/reproducibility

@@ -253,6 +253,12 @@ class Problem:
         None (default): Jm_H2 is not constrained. A number: Jm_H2 is held
         at or below its default value times (1 + jm_h2_relaxation). Not
         for the Jm_H2 objective.
+    limit_factors : mapping of str to float, optional
+        Limits set as factors of the default value (e.g. ``{"Jm": 0.3}``:
+        Jm at most 0.3 times its default), for the epsilon-constraint
+        method of Pareto fronts; each index named is constrained (with
+        this limit instead of the one set above), and must not be the
+        objective. A very large factor frees an index in effect.
 
     Raises
     ------
@@ -269,6 +275,7 @@ class Problem:
     bounds: Bounds = field(default_factory=Bounds)
     base: Design = field(default_factory=Design)
     jm_h2_relaxation: float | None = None
+    limit_factors: Mapping[str, float] | None = None
 
     def __post_init__(self) -> None:
         if self.objective not in OBJECTIVES:
@@ -299,6 +306,17 @@ class Problem:
             if self.objective == "Jm_H2":
                 raise ValueError("jm_h2_relaxation raises the Jm_H2 limit; it must be None when the objective is Jm_H2")
             object.__setattr__(self, "jm_h2_relaxation", float(jm_h2))
+        if self.limit_factors is not None:
+            if not isinstance(self.limit_factors, Mapping):
+                raise ValueError(f"limit_factors must be a mapping of index to factor, got {self.limit_factors!r}")
+            factors = {}
+            for name, factor in self.limit_factors.items():
+                if name not in INDEX_NAMES or name == self.objective:
+                    raise ValueError(f"limit_factors: {name!r} is not an index other than the objective")
+                if isinstance(factor, bool) or not isinstance(factor, (int, float)) or not 0 < factor < math.inf:
+                    raise ValueError(f"limit_factors: the factor of {name} must be a positive finite number")
+                factors[name] = float(factor)
+            object.__setattr__(self, "limit_factors", {i: factors[i] for i in INDEX_NAMES if i in factors} or None)
         for name, cls in (("params", VehicleParameters), ("road", Road), ("bounds", Bounds), ("base", Design)):
             if not isinstance(getattr(self, name), cls):
                 raise ValueError(f"{name} must be a {cls.__name__}, got {getattr(self, name)!r}")
@@ -310,7 +328,9 @@ class Problem:
     def constraints(self) -> tuple[str, ...]:
         """Constrained indices: the other paper indices (without Jm if its limit is removed), and Jm_H2 if asked."""
         paper = tuple(i for i in _PAPER_INDICES if i != self.objective and not (i == "Jm" and self.relaxation is None))
-        return paper + (("Jm_H2",) if self.jm_h2_relaxation is not None else ())
+        named = tuple(i for i in (self.limit_factors or {}) if i not in paper and i != "Jm_H2")
+        jm_h2 = ("Jm_H2",) if self.jm_h2_relaxation is not None or "Jm_H2" in (self.limit_factors or {}) else ()
+        return tuple(i for i in _PAPER_INDICES if i in paper + named) + jm_h2
 
     @property
     def parameter_names(self) -> tuple[str, ...]:
@@ -348,6 +368,7 @@ class Problem:
             "base": self.base.as_record(),
             # only when set, so that the cache keys of the paper's problems are unchanged
             **({"jm_h2_relaxation": self.jm_h2_relaxation} if self.jm_h2_relaxation is not None else {}),
+            **({"limit_factors": dict(self.limit_factors)} if self.limit_factors else {}),
         }
 
 
@@ -408,10 +429,12 @@ class _Search:
         default = evaluate(Design(), model, problem.road)
         self.default = {i: getattr(default, i) for i in INDEX_NAMES}
         self.limits = {i: self.default[i] for i in problem.constraints}
-        if "Jm" in self.limits:
+        if "Jm" in self.limits and problem.relaxation is not None:
             self.limits["Jm"] *= 1.0 + problem.relaxation
-        if "Jm_H2" in self.limits:
+        if "Jm_H2" in self.limits and problem.jm_h2_relaxation is not None:
             self.limits["Jm_H2"] *= 1.0 + problem.jm_h2_relaxation
+        for name, factor in (problem.limit_factors or {}).items():
+            self.limits[name] = self.default[name] * factor
         self.evaluations = 0
         self.limit_evaluations: int | None = None
         self.best_x: np.ndarray | None = None

@@ -99,6 +99,9 @@ def test_bad_budget(field, value):
         (("J1", {"strut": "I-1"}), {"jm_h2_relaxation": -1.0}, "jm_h2_relaxation must be a finite number >= 0"),
         (("J1", {"strut": "I-1"}), {"jm_h2_relaxation": True}, "jm_h2_relaxation must be a finite number"),
         (("Jm_H2", {"strut": "I-1"}), {"jm_h2_relaxation": 0.0}, "must be None when the objective is Jm_H2"),
+        (("J1", {"strut": "I-1"}), {"limit_factors": {"J1": 0.5}}, "'J1' is not an index other than the objective"),
+        (("J1", {"strut": "I-1"}), {"limit_factors": {"Jm": 0.0}}, "the factor of Jm must be a positive finite"),
+        (("J1", {"strut": "I-1"}), {"limit_factors": [("Jm", 1.0)]}, "limit_factors must be a mapping"),
     ],
 )
 def test_bad_problem(args, kwargs, message):
@@ -237,6 +240,19 @@ def test_full_band_gap_as_objective_and_as_constraint():
     assert rec["crosscheck_rel_diff"] < opt.CROSSCHECK_RTOL
     # the paper's problems keep their inputs, hence their cache keys
     assert "jm_h2_relaxation" not in Problem("Jm", bushes).as_dict()
+    assert "limit_factors" not in Problem("Jm", bushes).as_dict()
+
+
+def test_limit_factors_set_epsilon_constraints():
+    default = iwmlib.default_indices()
+    problem = Problem("J1", {"strut": "III-4"}, None, limit_factors={"Jm": 1.05})
+    assert problem.constraints == ("J3", "Jm")
+    rec = optimise(problem, "fast", SMALL).record
+    assert rec["limits"]["Jm"] == pytest.approx(1.05 * default.Jm, rel=1e-15) and rec["Jm"] <= rec["limits"]["Jm"]
+    assert rec["feasible"] and rec["fallback"] is None and rec["J3"] <= default.J3
+    # a limit the strut alone cannot reach: the default design is reported, and marked infeasible
+    rec = optimise(Problem("J1", {"strut": "III-4"}, limit_factors={"Jm": 0.5}), "fast", SMALL).record
+    assert rec["fallback"] == "default" and not rec["feasible"]
 
 
 def test_infeasible_best_is_never_reported(monkeypatch):

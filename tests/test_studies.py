@@ -34,10 +34,8 @@ def quick(tmp_path_factory):
 
 def test_every_study_writes_its_records(quick):
     results, records = quick
-    assert STUDIES == ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity", "fullband") and PROFILES == (
-        "quick",
-        "full",
-    )
+    assert STUDIES == ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity", "fullband", "pareto")
+    assert PROFILES == ("quick", "full")
     for name in STUDIES:
         (path,) = (results / name).glob("*.json")
         stored = json.loads(path.read_text(), parse_constant=lambda c, p=path: pytest.fail(f"{p} has {c}"))
@@ -50,7 +48,7 @@ def test_every_study_writes_its_records(quick):
 
 def test_optimisation_records_are_feasible_and_complete(quick):
     _, records = quick
-    for name in ("bushes", "jm_all", "strut", "relaxation", "all", "fullband"):
+    for name in ("bushes", "jm_all", "strut", "relaxation", "all", "fullband"):  # pareto: see test_pareto_study
         for rec in records[name]:
             assert rec["feasible"] and all(s >= 0 for s in rec["slacks"].values()), rec["case"]
             for slot in ("strut", "stator_bush", "rotor_bush"):
@@ -124,6 +122,51 @@ def test_fullband_study(quick):
     assert top["Jm_H2"] < default["Jm_H2"] and top["group"].startswith("pair ")
     held = best(by_problem[FULLBAND_H2_HELD], objective="Jm")
     assert held["Jm"] < default["Jm"]
+
+
+def front_lo(records, y):
+    return next(r for r in records if r["end"] == y)[y]
+
+
+def front_hi(records, x, y):
+    return next(r for r in records if r["end"] == x)[y]
+
+
+def test_pareto_study(quick):
+    from iwmlib.studies.records import PARETO_FRONTS, knee, nondominated, pareto_front
+
+    _, records = quick
+    recs = records["pareto"]
+    for design_set in ("all parameters", "strut"):
+        for front, (x, y, held) in PARETO_FRONTS.items():
+            mine = [r for r in recs if r["front"] == front and r["design_set"] == design_set]
+            assert len(mine) == QUICK.front_points + 3 and all(r["study"] == "pareto" for r in mine)
+            assert {r["end"] for r in mine} == {x, y, None, "source"}
+            for rec in mine:
+                assert rec["objective"] == (y if rec["end"] == y else x)
+                assert rec["limits"][held] == rec["default"][held] and rec[held] <= rec["default"][held]
+                if not rec["feasible"] or rec["fallback"] is not None:  # no verified design: never on the front
+                    assert not rec["nondominated"]
+                    continue
+                assert all(rec[i] <= limit for i, limit in rec["limits"].items() if limit is not None)
+                if rec["end"] is None:  # an epsilon point: y held below a limit between the two ends
+                    assert front_lo(mine, y) <= rec["limits"][y] <= front_hi(mine, x, y)
+            top = pareto_front(recs, front, design_set)
+            assert len(top) >= 3
+            # nondominated, checked pairwise; and every dominated record is dominated by one of the front
+            for a in top:
+                assert not any(b[x] <= a[x] and b[y] <= a[y] and (b[x] < a[x] or b[y] < a[y]) for b in mine)
+            for rec in mine:
+                if not rec["nondominated"] and rec["feasible"] and rec["fallback"] is None:
+                    assert any(b[x] <= rec[x] and b[y] <= rec[y] for b in top)
+            assert sum(r["knee"] for r in mine) == 1 and next(r for r in mine if r["knee"])["nondominated"]
+            ys = [r[y] for r in top]
+            assert ys == sorted(ys, reverse=True)  # x rises, y falls along the front
+    strut = best(records["strut"], objective="J1")
+    mine = [r for r in recs if r["design_set"] == "strut" and r["front"] == "J1-Jm" and r["fallback"] is None]
+    assert {r["strut"]["layout"] for r in mine} == {strut["strut"]["layout"]}
+    assert nondominated([(1, 3), (2, 2), (2, 3), (3, 1), (1, 3)]) == [True, True, False, True, True]
+    assert knee([(0, 10), (1, 2), (5, 1), (10, 0)]) == 1
 
 
 def test_stage_selection():

@@ -50,6 +50,7 @@ CHAPTERS: tuple[Chapter, ...] = (
     Chapter("road", "08_road_simulation", "time-domain road simulation and PSDs"),
     Chapter("explorer", "09_explorer", "interactive explorer"),
     Chapter("fullband", "10_fullband", "beyond the paper: the full-band gap Jm_H2"),
+    Chapter("pareto", "11_pareto", "beyond the paper: J1-Jm, J3-Jm and J1-J3 trade-off fronts"),
 )
 
 _ALIASES = {"benchmark": "model", "bush": "bushes", "all_jm": "jm_all", "simulation": "road", "sensitivities": "sensitivity"}

@@ -403,6 +403,23 @@ def fullband_table(optima: Sequence[Mapping], caption: str = "", note: str = "")
     return Table(header, rows, caption, note, "lllrrrrl")
 
 
+def knee_table(records: Sequence[Mapping], caption: str = "", note: str = "") -> Table:
+    """The knee design of each front of the ``pareto`` study: its two indices, their changes, the design."""
+    header = ["design set", "front", "held", "knee: minimised index", "knee: constrained index", "design"]
+    rows = []
+    for rec in records:
+        if not rec.get("knee"):
+            continue
+        x, y, held = rec["minimised"], rec["epsilon_index"], rec["held"]
+        cells = [
+            f"${INDICES[i].tex}$ = {fmt(INDICES[i].display(rec[i]))} {INDICES[i].display_unit} "
+            f"({percent(rec['improvement'][i])})"
+            for i in (x, y)
+        ]
+        rows.append([rec["design_set"], rec["front"], f"${INDICES[held].tex}$", *cells, design_text(rec)])
+    return Table(header, rows, caption, note, "llllll")
+
+
 #: The paper's stated total unsprung mass (Sec. 2.2; an input, not a result) [kg].
 UNSPRUNG_STATED = 130.0
 

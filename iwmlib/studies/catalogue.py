@@ -17,6 +17,9 @@ study          what                                                        paper
 ``fullband``   beyond the paper: the ``bushes`` and ``jm_all`` studies      --
                (a) minimising the full-band gap Jm_H2 with J1, J3 held,
                (b) minimising Jm with J1, J3 and Jm_H2 held
+``pareto``     beyond the paper: J1-Jm, J3-Jm, J1-J3 fronts (third index   --
+               held) of all parameters and of the strut alone, by the
+               epsilon-constraint method
 ``sensitivity`` damping and inertance of the best designs varied +-20 %    Sec. 5,
                on a grid, stiffness fixed (options: any one or two         Figs. 6-7
                elements, any span)
@@ -72,10 +75,16 @@ from .records import (
     GROUP_RELAXATION,
     GROUP_SINGLE,
     GROUP_STRUT,
+    PARETO_ALL,
+    PARETO_FRONTS,
+    PARETO_STRUT,
     STAGE_FULL,
     best,
     best_by_pair,
     case_label,
+    knee,
+    nondominated,
+    optimised_slots,
     pair_rank_group,
 )
 from .store import read_run, run_key, write_run
@@ -230,6 +239,73 @@ def _study_fullband(ctx: Context) -> list[dict]:
         every = _all_parameter_records(ctx, bushes, problem_of, f"{name}: ")
         for rec in bushes + every:
             records.append({**rec, "problem": name, "Jm_H2_check": jm_h2_check(rec, ctx.params, ctx.road)})
+    return records
+
+
+#: Limit factor that frees an index in effect (10^6 times its default) in the ``pareto`` study.
+PARETO_FREE = 1e6
+
+
+def _pareto_front(ctx: Context, design_set: str, front: str, source: dict) -> list[dict]:
+    """One front by the epsilon-constraint method, the layouts those of ``source``.
+
+    Its two ends first (x minimised with y free; y minimised with x free;
+    the third index held at its default in both), then x minimised with
+    y <= epsilon for ``front_points`` epsilons spaced geometrically between
+    the ends, each started from both ends. The record of ``source`` itself
+    (``end: "source"``, a verified optimum of x with y and the third index
+    held at their defaults) joins them. Every record is marked
+    ``nondominated`` (in (x, y), among the feasible records of the front)
+    and the knee of the nondominated ones ``knee``.
+    """
+    x, y, held = PARETO_FRONTS[front]
+    lay = {slot: source[slot]["layout"] for slot in optimised_slots(source)}
+
+    def problem(objective: str, factors: Mapping[str, float]) -> Problem:
+        return Problem(objective, lay, 0.0, ctx.params, ctx.road, limit_factors=factors)
+
+    labels = {"case": case_label(lay), "group": f"pareto {design_set}", "stage": STAGE_FULL, "front": front}
+    labels["design_set"] = design_set
+    ends = []
+    for objective, other in ((x, y), (y, x)):
+        p = problem(objective, {other: PARETO_FREE})
+        ends.append(
+            ctx.task({**labels, "end": objective}, p, ctx.profile.budget, [start_point(p, [source, default_record()])])
+        )
+    x_end, y_end = ctx.run(ends, f"{design_set} {front}: ends")
+    lo, hi = y_end[y], x_end[y]
+    default = x_end["default"][y]
+    tasks = []
+    if hi > lo:
+        for eps in np.geomspace(lo, hi, ctx.profile.front_points + 2)[1:-1]:
+            p = problem(x, {y: float(eps / default)})
+            tasks.append(
+                ctx.task({**labels, "end": None}, p, ctx.profile.budget, [start_point(p, [y_end, x_end, source])])
+            )
+    # the single-objective optimum the layouts came from is a verified design of the same problem class too
+    origin = {**source, **labels, "study": ctx.name, "profile": ctx.profile_name, "end": "source"}
+    origin["source_study"] = source["study"]
+    records = [x_end, y_end, origin] + ctx.run(tasks, f"{design_set} {front}")
+    ok = [r["feasible"] and r["fallback"] is None for r in records]
+    points = [(r[x], r[y]) for r in records]
+    flags = nondominated([pt for pt, good in zip(points, ok) if good])
+    it = iter(flags)
+    marks = [next(it) if good else False for good in ok]
+    front_idx = [i for i, m in enumerate(marks) if m]
+    knee_at = front_idx[knee([points[i] for i in front_idx])] if front_idx else None
+    return [
+        {**rec, "minimised": x, "epsilon_index": y, "held": held, "nondominated": mark, "knee": i == knee_at}
+        for i, (rec, mark) in enumerate(zip(records, marks))
+    ]
+
+
+def _study_pareto(ctx: Context) -> list[dict]:
+    every = _dependency(ctx, "all")
+    strut = _dependency(ctx, "strut")
+    records = []
+    for design_set, source in ((PARETO_ALL, every), (PARETO_STRUT, strut)):
+        for front, (x, _, _) in PARETO_FRONTS.items():
+            records += _pareto_front(ctx, design_set, front, best(source, objective=x))
     return records
 
 
@@ -444,6 +520,12 @@ CATALOGUE: dict[str, Study] = {
             _study_fullband,
             summary.summarise_fullband,
             "beyond the paper: the bushes and all parameters for the full-band gap Jm_H2",
+        ),
+        Study(
+            "pareto",
+            _study_pareto,
+            summary.summarise_pareto,
+            "beyond the paper: J1-Jm, J3-Jm and J1-J3 fronts, all parameters and the strut alone",
         ),
     )
 }

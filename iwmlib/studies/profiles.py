@@ -75,6 +75,8 @@ class Profile:
         Grid points per axis of the ``sensitivity`` study.
     spread : float
         Relative variation of damping and inertance in ``sensitivity`` (0.2 = +-20 %).
+    front_points : int
+        Epsilon-constraint points of each front of the ``pareto`` study (besides its two ends).
     """
 
     layouts: tuple[str, ...]
@@ -84,6 +86,7 @@ class Profile:
     relaxations: tuple
     grid: int
     spread: float = 0.2
+    front_points: int = 8
 
 
 _QUICK_BUDGET = Budget(population=6, generations=25, local_evaluations=300, local_starts=1)
@@ -126,5 +129,6 @@ PROFILE_SETTINGS: dict[str, Profile] = {
         ),
         relaxations=tuple(round(0.05 * i, 2) for i in range(21)) + (None,),
         grid=21,
+        front_points=30,
     ),
 }

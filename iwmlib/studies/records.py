@@ -51,6 +51,12 @@ __all__ = [
     "relaxation_reach",
     "FULLBAND_PAPER",
     "fullband_optima",
+    "PARETO_FRONTS",
+    "PARETO_ALL",
+    "PARETO_STRUT",
+    "nondominated",
+    "knee",
+    "pareto_front",
 ]
 
 #: Version of the study result files (:mod:`iwmlib.studies.store`) and of these records.
@@ -71,6 +77,15 @@ FULLBAND_MIN_H2 = "min Jm_H2"
 FULLBAND_H2_HELD = "min Jm, Jm_H2 held"
 #: Label of the paper's own Jm problem (J1, J3 held; Jm_H2 free) among the ``fullband`` optima.
 FULLBAND_PAPER = "paper: min Jm"
+#: Fronts of the ``pareto`` study: name -> (minimised index, epsilon-constrained index, index held at its default).
+PARETO_FRONTS: dict[str, tuple[str, str, str]] = {
+    "J1-Jm": ("J1", "Jm", "J3"),
+    "J3-Jm": ("J3", "Jm", "J1"),
+    "J1-J3": ("J1", "J3", "Jm"),
+}
+#: Design sets of the ``pareto`` study: all parameters (strut and both bushes), the strut alone.
+PARETO_ALL = "all parameters"
+PARETO_STRUT = "strut"
 #: Groups of the all-parameter designs (the strut with the k-th best bush pair, :func:`pair_rank_group`).
 ALL_PARAMETER_GROUP_PREFIX = "pair "
 
@@ -369,3 +384,37 @@ def fullband_optima(fullband: Sequence[Mapping], bushes: Sequence[Mapping], jm_a
             if rec is not None:
                 out.append({"problem": problem, "design": design, "record": rec})
     return out
+
+
+def nondominated(points: Sequence[Sequence[float]]) -> list[bool]:
+    """For each (x, y) point (both minimised): True if no other point is at least as good in both and better in one.
+
+    Equal points are all kept.
+    """
+    import numpy as np
+
+    p = np.asarray(points, dtype=float).reshape(-1, 2)
+    le = np.all(p[:, None, :] <= p[None, :, :], axis=2)  # le[j, i]: j at least as good as i
+    lt = np.any(p[:, None, :] < p[None, :, :], axis=2)
+    return [not bool(np.any(le[:, i] & lt[:, i])) for i in range(len(p))]
+
+
+def knee(points: Sequence[Sequence[float]]) -> int:
+    """Index of the knee of a front of (x, y) points: the point farthest below the line joining its two ends.
+
+    The coordinates are first scaled to [0, 1] between the ends; on that scale the knee minimises
+    x + y (the farthest point from the chord x + y = 1).
+    """
+    import numpy as np
+
+    p = np.asarray(points, dtype=float).reshape(-1, 2)
+    span = np.ptp(p, axis=0)
+    scaled = (p - p.min(axis=0)) / np.where(span > 0, span, 1.0)
+    return int(np.argmin(scaled.sum(axis=1)))
+
+
+def pareto_front(records: Iterable[Mapping], front: str, design_set: str) -> list[dict]:
+    """Nondominated records of one front of the ``pareto`` study, by rising minimised index."""
+    mine = [r for r in records if r.get("front") == front and r.get("design_set") == design_set and r["nondominated"]]
+    x = PARETO_FRONTS[front][0]
+    return sorted(mine, key=lambda r: r[x])

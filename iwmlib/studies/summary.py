@@ -18,12 +18,16 @@ from .records import (
     FULLBAND_MIN_H2,
     GROUP_DAMPER,
     GROUP_PAIR,
+    PARETO_ALL,
+    PARETO_FRONTS,
+    PARETO_STRUT,
     best_damper,
     best_pair,
     best_single,
     case_label,
     find_best,
     optimised_slots,
+    pareto_front,
     relaxation_curve,
 )
 
@@ -32,6 +36,7 @@ __all__ = [
     "summarise_bushes",
     "summarise_jm_all",
     "summarise_fullband",
+    "summarise_pareto",
     "summarise_strut",
     "summarise_relaxation",
     "summarise_all",
@@ -105,6 +110,21 @@ def summarise_fullband(records: Sequence[Mapping]) -> list[dict]:
             if rec:
                 rows.append(summary_row(f"{problem}: {label}", rec))
                 rows.append(summary_row(f"{problem}: {label} ({other})", rec, index=other))
+    return rows
+
+
+def summarise_pareto(records: Sequence[Mapping]) -> list[dict]:
+    """The two ends and the knee of each front of the ``pareto`` study (both indices of each)."""
+    rows = []
+    for design_set in (PARETO_ALL, PARETO_STRUT):
+        for front, (x, y, _) in PARETO_FRONTS.items():
+            mine = pareto_front(records, front, design_set)
+            if not mine:
+                continue
+            picks = (("lowest " + x, mine[0]), ("knee", next(r for r in mine if r["knee"])), ("lowest " + y, mine[-1]))
+            for label, rec in picks:
+                for index in (x, y):
+                    rows.append(summary_row(f"{design_set} {front}: {label} ({index})", rec, index=index))
     return rows
 
 
