@@ -203,9 +203,12 @@ def _cmd_optimise(args: argparse.Namespace) -> int:
     if args.study not in STUDIES:
         raise UsageError(f"unknown study {args.study!r}; known: {', '.join(STUDIES)}")
     params, road = _vehicle(args)
-    options = dict(params=params, road=road, method=args.method, seed=args.seed, results_dir=args.results_dir)
+    inputs = dict(params=params, road=road, method=args.method, seed=args.seed, results_dir=args.results_dir)
     with _as_usage_error():
-        path = result_path(args.study, args.profile, **options)
+        from .book.parameters import parse_parameter
+
+        options = dict(parse_parameter(item) for item in args.option) or None
+        path = result_path(args.study, args.profile, options=options, **inputs)
         check_jobs(args.jobs)
     args._results_dir = args.results_dir
     started = time.perf_counter()
@@ -219,6 +222,7 @@ def _cmd_optimise(args: argparse.Namespace) -> int:
         n_jobs=args.jobs,
         results_dir=args.results_dir,
         progress=not args.no_progress,
+        options=options,
     )
     print(
         f"study {args.study} ({args.profile} profile, method {args.method or 'fast'}): {len(records)} records -> {path}"
@@ -248,6 +252,15 @@ def _setup_optimise(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--jobs", type=int, default=None, action=_Once, help="parallel workers (default: all CPUs)")
     p.add_argument(
         "--results-dir", default="results", action=_Once, help="where results and the cache go (default results)"
+    )
+    p.add_argument(
+        "--option",
+        "-o",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="an option of the study (repeatable; VALUE read as YAML), e.g. for sensitivity: "
+        "-o elements=[k,c] -o span=0.3 -o grid=11",
     )
     _add_vehicle_options(p, with_model=False)
     p.add_argument("--no-progress", action="store_true", help="no progress bars")

@@ -24,7 +24,7 @@ from typing import Iterable, Mapping, Sequence
 import numpy as np
 
 from ..model import Design, LumpedModel
-from ..quantities import INDICES, OUTPUTS, SLOT_SYMBOLS
+from ..quantities import ELEMENT_NAMES, INDICES, OUTPUTS, SLOT_SYMBOLS
 from ..realisation import state_space
 from ..networks import LAYOUT_DESCRIPTIONS, LAYOUTS, Damper, Inerter, Network, Parallel, Series, Spring
 
@@ -687,13 +687,20 @@ def plot_relaxation(records: Sequence[Mapping], paper: Mapping[str, float | None
     return fig
 
 
+def _axis_element(record: Mapping, axis: int) -> str | None:
+    """The element varied along grid axis ``axis`` (0 rows, 1 columns), or None."""
+    elements = list(record.get("elements", ["c", "b"])) + [None]
+    return elements[axis]
+
+
 def plot_sensitivity(record: Mapping, ax=None, *, unit_scale: float = 1.0, unit: str = "", title: str = ""):
-    """Contours of an index over damping and inertance factors (the paper's Figures 6 and 7).
+    """Contours of an index over the factors of two elements (the paper's Figures 6 and 7).
 
     Parameters
     ----------
     record : dict
-        A record of the ``sensitivity`` study.
+        A record of the ``sensitivity`` study (rows: ``elements[0]``,
+        columns: ``elements[1]``).
     ax : matplotlib Axes, optional
     unit_scale, unit : float, str
         Display scale and unit of the index (e.g. 1e6, "µm" for Jm).
@@ -707,21 +714,22 @@ def plot_sensitivity(record: Mapping, ax=None, *, unit_scale: float = 1.0, unit:
     if ax is None:
         _, ax = plt.subplots(figsize=(4.8, 3.9))
     grid = np.asarray(record["grid"], dtype=float) * unit_scale
-    fc = 100 * (np.asarray(record["damping_factors"]) - 1)
-    fb = 100 * (np.asarray(record["inertance_factors"]) - 1)
+    rows = 100 * (np.asarray(record["row_factors"]) - 1)
+    cols = 100 * (np.asarray(record["column_factors"]) - 1)
+    labels = [f"{ELEMENT_NAMES.get(_axis_element(record, i), '-')} change [%]" for i in (0, 1)]
     sym = f"$J_{record['index'][1:]}$"
     if grid.shape[0] > 1 and grid.shape[1] > 1:
-        cs = ax.contourf(fb, fc, grid, levels=14, cmap="viridis")
-        lines = ax.contour(fb, fc, grid, levels=7, colors="white", linewidths=0.6)
+        cs = ax.contourf(cols, rows, grid, levels=14, cmap="viridis")
+        lines = ax.contour(cols, rows, grid, levels=7, colors="white", linewidths=0.6)
         ax.clabel(lines, fontsize=7, fmt="%.4g")
         bar = ax.figure.colorbar(cs, ax=ax)
         bar.set_label(f"{sym} [{unit}]")
-        ax.set_xlabel("inertance change [%]")
-        ax.set_ylabel("damping change [%]")
-    else:  # one of the two elements is missing: a line
-        x, y = (fb, grid[0]) if grid.shape[0] == 1 else (fc, grid[:, 0])
+        ax.set_xlabel(labels[1])
+        ax.set_ylabel(labels[0])
+    else:  # one element only (or the absorber lacks the other): a line
+        x, y, label = (cols, grid[0], labels[1]) if grid.shape[0] == 1 else (rows, grid[:, 0], labels[0])
         ax.plot(x, y, "o-")
-        ax.set_xlabel("inertance change [%]" if grid.shape[0] == 1 else "damping change [%]")
+        ax.set_xlabel(label)
         ax.set_ylabel(f"{sym} [{unit}]")
         ax.plot([0], [record["optimum"] * unit_scale], "x", color="red", ms=10, mew=2.5, label="optimum")
         ax.set_title(title)
@@ -729,6 +737,121 @@ def plot_sensitivity(record: Mapping, ax=None, *, unit_scale: float = 1.0, unit:
     ax.plot([0], [0], "x", color="red", ms=10, mew=2.5, label="optimum")
     ax.set_title(title)
     return ax
+
+
+def plot_gap_psds(
+    designs: Mapping[str, Design],
+    model: LumpedModel,
+    road,
+    band_hz: float = 25.0,
+    f_hz=None,
+    figsize=(7.5, 4.2),
+):
+    """One-sided analytic PSDs of the gap deformation of several designs, with the Jm band marked.
+
+    Parameters
+    ----------
+    designs : mapping of str to Design
+        Label -> design.
+    model : LumpedModel
+    road : Road
+        Speed [m/s] and roughness [m^3/cycle].
+    band_hz : float
+        Upper end of the Jm band [Hz] (25 Hz in the paper); drawn as a line.
+    f_hz : array_like, optional
+        Frequencies [Hz]; 0.1-1000 Hz, log-spaced, by default.
+
+    Returns
+    -------
+    matplotlib Figure
+        Gap PSD [µm²/Hz] against frequency [Hz], log-log.
+    """
+    import matplotlib.pyplot as plt
+
+    from ..spectra import analytic_psd
+
+    f = np.geomspace(0.1, 1000.0, 3000) if f_hz is None else np.asarray(f_hz, dtype=float)
+    fig, ax = plt.subplots(figsize=figsize)
+    for label, design in designs.items():
+        ax.loglog(f, analytic_psd(design, model, road, f)["gap"] * 1e12, label=label)
+    ax.axvline(band_hz, color="0.4", ls="--", lw=1)
+    ax.text(band_hz * 1.08, 0.97, f"{band_hz:g} Hz: end of the $J_m$ band", transform=ax.get_xaxis_transform(),
+            va="top", fontsize=8, color="0.3")
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("gap deformation PSD [µm²/Hz]")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def plot_pareto_fronts(
+    records: Sequence[Mapping],
+    fronts: Mapping[str, tuple[str, str, str]],
+    design_sets: Sequence[str],
+    optima: Mapping[str, Sequence[tuple[str, Mapping]]] | None = None,
+    relaxation: Sequence[Mapping] = (),
+    figsize=None,
+):
+    """The fronts of the ``pareto`` study, one panel per design set and front.
+
+    Parameters
+    ----------
+    records : sequence of dict
+        Records of the ``pareto`` study.
+    fronts : mapping
+        Front name -> (minimised index, epsilon index, held index)
+        (:data:`iwmlib.studies.records.PARETO_FRONTS`).
+    design_sets : sequence of str
+        Rows of panels (``"all parameters"``, ``"strut"``).
+    optima : mapping of str to list of (label, record), optional
+        Single-objective optima drawn on each row's panels (by design set).
+    relaxation : sequence of dict
+        Records of the ``relaxation`` study (the paper's Figure 5 points),
+        drawn on the strut panels whose axes they share.
+
+    Returns
+    -------
+    matplotlib Figure
+        Nondominated designs joined by a line, dominated ones in grey, the knee starred.
+    """
+    import matplotlib.pyplot as plt
+
+    optima = optima or {}
+    nrows, ncols = len(design_sets), len(fronts)
+    fig, axes = plt.subplots(nrows, ncols, figsize=figsize or (4.2 * ncols, 3.6 * nrows), squeeze=False)
+    markers = "osD^v"
+    for r, design_set in enumerate(design_sets):
+        for c, (front, (x, y, held)) in enumerate(fronts.items()):
+            ax = axes[r][c]
+            qx, qy = INDICES[x], INDICES[y]
+            mine = [rec for rec in records if rec.get("front") == front and rec.get("design_set") == design_set]
+            top = sorted((rec for rec in mine if rec["nondominated"]), key=lambda rec: rec[x])
+            rest = [rec for rec in mine if not rec["nondominated"] and rec["feasible"]]
+            ax.plot([qx.display(q[x]) for q in rest], [qy.display(q[y]) for q in rest], ".", color="0.7",
+                    label="dominated")
+            ax.plot([qx.display(q[x]) for q in top], [qy.display(q[y]) for q in top], "o-", ms=3.5, lw=1.2,
+                    label=f"front ({len(top)} designs)")
+            for q in top:
+                if q["knee"]:
+                    ax.plot(qx.display(q[x]), qy.display(q[y]), "*", ms=14, color="tab:red", label="knee")
+            if design_set == "strut":
+                curve = [q for q in relaxation if q.get("objective") == x and "Jm" == y]
+                if curve:
+                    ax.plot([qx.display(q[x]) for q in curve], [qy.display(q[y]) for q in curve], "x", color="k",
+                            ms=6, label="paper's relaxation (Fig. 5)")
+            for (label, rec), marker in zip(optima.get(design_set, ()), markers):
+                ax.plot(qx.display(rec[x]), qy.display(rec[y]), marker, mfc="none", ms=9, mew=1.5, label=label)
+            if mine:
+                d = mine[0]["default"]
+                ax.plot(qx.display(d[x]), qy.display(d[y]), "P", color="0.3", ms=8, label="default")
+            ax.set_xlabel(f"${qx.tex}$ [{qx.display_unit}]")
+            ax.set_ylabel(f"${qy.tex}$ [{qy.display_unit}]")
+            if y == "Jm":
+                ax.set_yscale("log")
+            ax.set_title(f"{design_set}: {front}, ${INDICES[held].tex}$ held", fontsize=10)
+            ax.legend(fontsize=6.5)
+    fig.tight_layout()
+    return fig
 
 
 def model_figure(model: LumpedModel, figsize=(5.0, 5.6)):
@@ -771,8 +894,8 @@ def sensitivity_panels(records: Mapping[str, Mapping], cases: Sequence[str], let
         quantity = INDICES[rec["index"]]
         slot = rec["slot"]
         varied = " and ".join(
-            name for name, key in (("damping", "damping_factors"), ("inertance", "inertance_factors")) if len(rec[key]) > 1
-        )
+            ELEMENT_NAMES[element] for element, factors in rec["element_factors"].items() if len(factors) > 1
+        ) or "nothing varied"
         title = f"({letter}) ${quantity.tex}$: {varied} of ${SLOT_SYMBOLS[slot]}$ ({rec[slot]['layout']})"
         plot_sensitivity(rec, ax, unit_scale=quantity.scale, unit=quantity.display_unit, title=title)
     fig.tight_layout()

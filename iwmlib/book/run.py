@@ -176,7 +176,7 @@ class Run:
 
     def _note_result_file(self, name: str, options: Mapping[str, Any]) -> None:
         """Remember the stored run of study ``name`` (for the figure captions, see :meth:`summary`)."""
-        kwargs = {k: options[k] for k in ("params", "road", "method", "seed", "results_dir", "layouts")}
+        kwargs = {k: options[k] for k in ("params", "road", "method", "seed", "results_dir", "layouts", "options") if k in options}
         path = studies.result_path(name, options["profile"], **kwargs)
         try:
             shown = os.path.relpath(path, project_root())

@@ -14,8 +14,15 @@ study          what                                                        paper
                raised 0 %, 5 %, ..., 100 %, and removed                    Figure 5
 ``all``        strut and both bushes at once, for J1 and for J3            Sec. 4.3,
                                                                            Table 6
+``fullband``   beyond the paper: the ``bushes`` and ``jm_all`` studies      --
+               (a) minimising the full-band gap Jm_H2 with J1, J3 held,
+               (b) minimising Jm with J1, J3 and Jm_H2 held
+``pareto``     beyond the paper: J1-Jm, J3-Jm, J1-J3 fronts (third index   --
+               held) of all parameters and of the strut alone, by the
+               epsilon-constraint method
 ``sensitivity`` damping and inertance of the best designs varied +-20 %    Sec. 5,
-               on a grid, stiffness fixed                                  Figs. 6-7
+               on a grid, stiffness fixed (options: any one or two         Figs. 6-7
+               elements, any span)
 =============  ==========================================================  ==========
 
 Where a study has many layout combinations (the bush pairs of ``bushes``,
@@ -38,7 +45,9 @@ one, and a summary function).
 
 from __future__ import annotations
 
+import math
 import os
+import warnings
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -46,27 +55,36 @@ from pathlib import Path
 import numpy as np
 
 from .._validation import check_jobs, check_seed
-from ..indices import BatchEvaluator
+from ..indices import BatchEvaluator, evaluate
 from ..model import iwm_model
 from ..networks import LAYOUTS
-from ..optimise import METHODS, algorithm_settings, design_from_record
+from ..optimise import CROSSCHECK_RTOL, METHODS, Problem, algorithm_settings, design_from_record
 from ..parameters import VehicleParameters
+from ..quantities import ELEMENT_NAMES
 from ..road import Road
 from . import summary
 from .engine import Context, default_record, staged, start_point
 from .profiles import PROFILE_SETTINGS, PROFILES, Profile
 from .records import (
     BUSHES,
+    FULLBAND_H2_HELD,
+    FULLBAND_MIN_H2,
     GROUP_ALL,
     GROUP_DAMPER,
     GROUP_PAIR,
     GROUP_RELAXATION,
     GROUP_SINGLE,
     GROUP_STRUT,
+    PARETO_ALL,
+    PARETO_FRONTS,
+    PARETO_STRUT,
     STAGE_FULL,
     best,
     best_by_pair,
     case_label,
+    knee,
+    nondominated,
+    optimised_slots,
     pair_rank_group,
 )
 from .store import read_run, run_key, run_path, write_run
@@ -78,13 +96,14 @@ __all__ = ["Study", "CATALOGUE", "STUDIES", "run_inputs", "run_study", "load_stu
 # the studies
 
 
-def _study_bushes(ctx: Context) -> list[dict]:
+def _bush_records(ctx: Context, problem_of: Callable[[Mapping[str, str]], Problem], what: str = "") -> list[dict]:
+    """Optimise the bushes (damper bushes, single inerter bushes, every pair), problem ``problem_of(layouts)``."""
     layouts = ctx.layouts
     default = default_record()
     full = []
     for group, slots in ((GROUP_DAMPER, ("stator_bush",)), (GROUP_DAMPER, ("rotor_bush",)), (GROUP_DAMPER, BUSHES)):
         lay = {slot: "I-1" for slot in slots}
-        problem = ctx.problem("Jm", lay)
+        problem = problem_of(lay)
         full.append(
             ctx.task(
                 {"case": case_label(lay), "group": group, "stage": STAGE_FULL},
@@ -100,11 +119,11 @@ def _study_bushes(ctx: Context) -> list[dict]:
                 full.append(
                     ctx.task(
                         {"case": case_label(lay), "group": GROUP_SINGLE, "stage": STAGE_FULL},
-                        ctx.problem("Jm", lay),
+                        problem_of(lay),
                         ctx.profile.budget,
                     )
                 )
-    records = ctx.run(full, "damper and single bushes")
+    records = ctx.run(full, what + "damper and single bushes")
     by_case = {rec["case"]: rec for rec in records}
     specs = []
     for g in layouts:
@@ -112,7 +131,7 @@ def _study_bushes(ctx: Context) -> list[dict]:
             if (g, y) == ("I-1", "I-1"):
                 continue  # the damper pair above
             lay = {"stator_bush": g, "rotor_bush": y}
-            problem = ctx.problem("Jm", lay)
+            problem = problem_of(lay)
             singles = [
                 by_case.get(case_label({"stator_bush": g})),
                 by_case.get(case_label({"rotor_bush": y})),
@@ -122,8 +141,16 @@ def _study_bushes(ctx: Context) -> list[dict]:
     return records + staged(ctx, specs, ctx.profile.pair_stages)
 
 
-def _study_jm_all(ctx: Context) -> list[dict]:
-    pairs = sorted(best_by_pair(_dependency(ctx, "bushes"), GROUP_PAIR).values(), key=lambda rec: rec["Jm"])[:3]
+def _study_bushes(ctx: Context) -> list[dict]:
+    return _bush_records(ctx, lambda lay: ctx.problem("Jm", lay))
+
+
+def _all_parameter_records(
+    ctx: Context, bushes: Sequence[dict], problem_of: Callable[[Mapping[str, str]], Problem], what: str = ""
+) -> list[dict]:
+    """Every strut layout with each of the three best bush pairs of ``bushes`` (by their objective)."""
+    objective = problem_of({"strut": "I-1"}).objective
+    pairs = sorted(best_by_pair(bushes, GROUP_PAIR, objective).values(), key=lambda rec: rec[objective])[:3]
     default = default_record()
     tasks = []
     for rank, pair in enumerate(pairs, start=1):
@@ -133,10 +160,153 @@ def _study_jm_all(ctx: Context) -> list[dict]:
                 "stator_bush": pair["stator_bush"]["layout"],
                 "rotor_bush": pair["rotor_bush"]["layout"],
             }
-            problem = ctx.problem("Jm", lay)
+            problem = problem_of(lay)
             labels = {"case": case_label(lay), "group": pair_rank_group(rank), "stage": STAGE_FULL}
             tasks.append(ctx.task(labels, problem, ctx.profile.budget, [start_point(problem, [pair, default])]))
-    return ctx.run(tasks, "all parameters")
+    return ctx.run(tasks, what + "all parameters")
+
+
+def _study_jm_all(ctx: Context) -> list[dict]:
+    return _all_parameter_records(ctx, _dependency(ctx, "bushes"), lambda lay: ctx.problem("Jm", lay))
+
+
+#: The problems of the ``fullband`` study: name -> (objective, Jm relaxation, Jm_H2 relaxation).
+FULLBAND_PROBLEMS: dict[str, tuple[str, float | None, float | None]] = {
+    FULLBAND_MIN_H2: ("Jm_H2", None, None),  # J1, J3 held; Jm free
+    FULLBAND_H2_HELD: ("Jm", 0.0, 0.0),  # J1, J3 and Jm_H2 held
+}
+
+
+#: Largest relative disagreement of the exact rational H2 solve with the polynomial route's Jm_H2.
+EXACT_RTOL = 1e-9
+
+
+def _exact_jm_h2(design, params: VehicleParameters, road: Road) -> float:
+    """Jm_H2 [m] of ``design`` by an exact rational H2 solve of its gap transfer function."""
+    from ..indices.rational import h2_squared_exact
+
+    model = iwm_model(params)
+    layouts = {slot: design[slot].tree for slot in model.slots}
+    values = {slot: design[slot].values for slot in model.slots}
+    polys = BatchEvaluator(model, layouts, road, base=design, with_jm_h2=True).polynomials(values)
+    den = polys["den"][0]
+    gap = polys["gap"][0][: len(den) - 1]
+    return float(road.h2_scale * math.sqrt(h2_squared_exact([gap], den)[0]))
+
+
+def jm_h2_check(record: Mapping, params: VehicleParameters, road: Road) -> dict:
+    """Jm_H2 of a record's design by a second method, against the record's (polynomial-route) value.
+
+    The second method is the state-space route (Lyapunov equation,
+    :func:`iwmlib.indices.evaluate` with ``method="state-space"``). Where it
+    disagrees by more than :data:`~iwmlib.optimise.CROSSCHECK_RTOL` (its
+    float64 solve loses digits when the gap response nearly cancels, i.e.
+    on the very designs with a tiny Jm_H2), the H2 norm of the same gap
+    transfer function is also solved in exact rational arithmetic, which
+    must agree to :data:`EXACT_RTOL`.
+
+    Returns
+    -------
+    dict
+        ``method`` ("state-space"), ``Jm_H2`` [m] and ``rel_diff`` of that
+        method; ``exact_Jm_H2`` [m] and ``exact_rel_diff`` where the exact
+        solve was needed (else None); ``ok``: one of the two agrees.
+    """
+    design = design_from_record(record)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        other = evaluate(design, iwm_model(params), road, method="state-space").Jm_H2
+    value = record["Jm_H2"]
+    diff = abs(other - value) / abs(value)
+    out = {"method": "state-space", "Jm_H2": other, "rel_diff": diff, "exact_Jm_H2": None, "exact_rel_diff": None}
+    ok = diff <= CROSSCHECK_RTOL
+    if not ok:
+        exact = _exact_jm_h2(design, params, road)
+        out["exact_Jm_H2"], out["exact_rel_diff"] = exact, abs(exact - value) / abs(value)
+        ok = out["exact_rel_diff"] <= EXACT_RTOL
+    out["ok"] = bool(ok)
+    return out
+
+
+def _study_fullband(ctx: Context) -> list[dict]:
+    records = []
+    for name, (objective, relaxation, jm_h2) in FULLBAND_PROBLEMS.items():
+
+        def problem_of(lay, objective=objective, relaxation=relaxation, jm_h2=jm_h2):
+            return Problem(objective, dict(lay), relaxation, ctx.params, ctx.road, jm_h2_relaxation=jm_h2)
+
+        bushes = _bush_records(ctx, problem_of, f"{name}: ")
+        every = _all_parameter_records(ctx, bushes, problem_of, f"{name}: ")
+        for rec in bushes + every:
+            records.append({**rec, "problem": name, "Jm_H2_check": jm_h2_check(rec, ctx.params, ctx.road)})
+    return records
+
+
+#: Limit factor that frees an index in effect (10^6 times its default) in the ``pareto`` study.
+PARETO_FREE = 1e6
+
+
+def _pareto_front(ctx: Context, design_set: str, front: str, source: dict) -> list[dict]:
+    """One front by the epsilon-constraint method, the layouts those of ``source``.
+
+    Its two ends first (x minimised with y free; y minimised with x free;
+    the third index held at its default in both), then x minimised with
+    y <= epsilon for ``front_points`` epsilons spaced geometrically between
+    the ends, each started from both ends. The record of ``source`` itself
+    (``end: "source"``, a verified optimum of x with y and the third index
+    held at their defaults) joins them. Every record is marked
+    ``nondominated`` (in (x, y), among the feasible records of the front)
+    and the knee of the nondominated ones ``knee``.
+    """
+    x, y, held = PARETO_FRONTS[front]
+    lay = {slot: source[slot]["layout"] for slot in optimised_slots(source)}
+
+    def problem(objective: str, factors: Mapping[str, float]) -> Problem:
+        return Problem(objective, lay, 0.0, ctx.params, ctx.road, limit_factors=factors)
+
+    labels = {"case": case_label(lay), "group": f"pareto {design_set}", "stage": STAGE_FULL, "front": front}
+    labels["design_set"] = design_set
+    ends = []
+    for objective, other in ((x, y), (y, x)):
+        p = problem(objective, {other: PARETO_FREE})
+        ends.append(
+            ctx.task({**labels, "end": objective}, p, ctx.profile.budget, [start_point(p, [source, default_record()])])
+        )
+    x_end, y_end = ctx.run(ends, f"{design_set} {front}: ends")
+    lo, hi = y_end[y], x_end[y]
+    default = x_end["default"][y]
+    tasks = []
+    if hi > lo:
+        for eps in np.geomspace(lo, hi, ctx.profile.front_points + 2)[1:-1]:
+            p = problem(x, {y: float(eps / default)})
+            tasks.append(
+                ctx.task({**labels, "end": None}, p, ctx.profile.budget, [start_point(p, [y_end, x_end, source])])
+            )
+    # the single-objective optimum the layouts came from is a verified design of the same problem class too
+    origin = {**source, **labels, "study": ctx.name, "profile": ctx.profile_name, "end": "source"}
+    origin["source_study"] = source["study"]
+    records = [x_end, y_end, origin] + ctx.run(tasks, f"{design_set} {front}")
+    ok = [r["feasible"] and r["fallback"] is None for r in records]
+    points = [(r[x], r[y]) for r in records]
+    flags = nondominated([pt for pt, good in zip(points, ok) if good])
+    it = iter(flags)
+    marks = [next(it) if good else False for good in ok]
+    front_idx = [i for i, m in enumerate(marks) if m]
+    knee_at = front_idx[knee([points[i] for i in front_idx])] if front_idx else None
+    return [
+        {**rec, "minimised": x, "epsilon_index": y, "held": held, "nondominated": mark, "knee": i == knee_at}
+        for i, (rec, mark) in enumerate(zip(records, marks))
+    ]
+
+
+def _study_pareto(ctx: Context) -> list[dict]:
+    every = _dependency(ctx, "all")
+    strut = _dependency(ctx, "strut")
+    records = []
+    for design_set, source in ((PARETO_ALL, every), (PARETO_STRUT, strut)):
+        for front, (x, _, _) in PARETO_FRONTS.items():
+            records += _pareto_front(ctx, design_set, front, best(source, objective=x))
+    return records
 
 
 def _study_strut(ctx: Context) -> list[dict]:
@@ -182,35 +352,77 @@ def _study_all(ctx: Context) -> list[dict]:
     return staged(ctx, specs, ctx.profile.all_stages)
 
 
-def _factors(profile: Profile) -> list[float]:
-    return [float(f) for f in np.linspace(1.0 - profile.spread, 1.0 + profile.spread, profile.grid)]
+def _factors(span: float, grid: int) -> list[float]:
+    """``grid`` factors evenly spaced over ``1 - span ... 1 + span`` (1.0 exactly in the middle)."""
+    factors = [float(f) for f in np.linspace(1.0 - span, 1.0 + span, grid)]
+    if grid % 2:
+        factors[grid // 2] = 1.0
+    return factors
+
+
+def _check_sensitivity_options(options: Mapping, profile: Profile) -> dict:
+    """The sensitivity study's options, checked and resolved (they enter the run key).
+
+    ``elements``: one or two of ``"k"``, ``"c"``, ``"b"`` (grid rows, then
+    columns); ``span``: relative variation, 0 < span < 1 (0.2 = +-20 %; the
+    profile's ``spread`` by default); ``grid``: odd number of points per
+    axis, >= 3 (the profile's by default).
+    """
+    unknown = [key for key in options if key not in ("elements", "span", "grid")]
+    if unknown:
+        raise ValueError(f"unknown option {unknown[0]!r} of study 'sensitivity'; its options: elements, span, grid")
+    elements = options.get("elements", ("c", "b"))
+    if isinstance(elements, str):
+        elements = [part.strip() for part in elements.split(",") if part.strip()]
+    if not isinstance(elements, Iterable):
+        raise ValueError(f"elements must be one or two of {', '.join(ELEMENT_NAMES)}, got {elements!r}")
+    elements = list(dict.fromkeys(elements))
+    if not 1 <= len(elements) <= 2 or any(e not in ELEMENT_NAMES for e in elements):
+        raise ValueError(f"elements must be one or two of {', '.join(ELEMENT_NAMES)}, got {elements!r}")
+    span = options.get("span")
+    span = profile.spread if span is None else span
+    if isinstance(span, bool) or not isinstance(span, (int, float)) or not 0.0 < span < 1.0:
+        raise ValueError(f"span must be a number with 0 < span < 1 (0.2 = +-20 %), got {span!r}")
+    grid = options.get("grid")
+    grid = profile.grid if grid is None else grid
+    if isinstance(grid, bool) or not isinstance(grid, int) or grid < 3 or grid % 2 == 0:
+        raise ValueError(f"grid must be an odd integer >= 3 (points per axis), got {grid!r}")
+    return {"elements": elements, "span": float(span), "grid": int(grid)}
 
 
 def _sensitivity_case(ctx: Context, case: str, record: dict, slot: str, index: str) -> dict:
-    """Vary damping and inertance of ``slot`` of ``record``'s design on the grid."""
+    """Vary the chosen elements of ``slot`` of ``record``'s design on the grid.
+
+    The grid's rows vary ``elements[0]``, its columns ``elements[1]`` (or
+    nothing: one column); an element the absorber does not have is not
+    varied (its axis is ``[1.0]``).
+    """
+    options = ctx.options
     design = design_from_record(record)
     absorber = design[slot]
-    factors = _factors(ctx.profile)
-    damping = factors if "c" in absorber.values else [1.0]
-    inertance = factors if "b" in absorber.values else [1.0]
+    factors = _factors(options["span"], options["grid"])
+    axes = list(options["elements"]) + [None] * (2 - len(options["elements"]))
+    axis_factors = [factors if element in absorber.values else [1.0] for element in axes]
     evaluator = BatchEvaluator(iwm_model(ctx.params), {slot: absorber.name}, ctx.road, base=design)
-    rows = []
-    for fc in damping:
-        for fb in inertance:
-            values = dict(absorber.values)
-            if "c" in values:
-                values["c"] *= fc
-            if "b" in values:
-                values["b"] *= fb
-            rows.append([values[name.split(".")[1]] for name in evaluator.parameter_names])
-    result = evaluator(np.array(rows))
-    shape = (len(damping), len(inertance))
+    rows_f, cols_f = np.meshgrid(np.array(axis_factors[0]), np.array(axis_factors[1]), indexing="ij")
+    columns = []
+    for name in evaluator.parameter_names:
+        symbol = name.split(".")[1]
+        scale = np.ones_like(rows_f)
+        if symbol == axes[0]:
+            scale = scale * rows_f
+        if symbol == axes[1]:
+            scale = scale * cols_f
+        columns.append(absorber.values[symbol] * scale.ravel())
+    result = evaluator(np.column_stack(columns))
+    shape = rows_f.shape
     grids = {name: getattr(result, name).reshape(shape).tolist() for name in ("J1", "J3", "Jm")}
     grid = np.array(grids[index])
     default = record["default"][index]
     worst = float(grid.max())
     optimum = float(record[index])
     where = np.unravel_index(int(grid.argmax()), shape)
+    varied = {element: axis_factors[i] for i, element in enumerate(axes) if element is not None}
     return {
         "study": ctx.name,
         "case": case,
@@ -222,21 +434,26 @@ def _sensitivity_case(ctx: Context, case: str, record: dict, slot: str, index: s
         "strut": record["strut"],
         "stator_bush": record["stator_bush"],
         "rotor_bush": record["rotor_bush"],
+        "elements": list(options["elements"]),
+        "span": options["span"],
         "factors": factors,
-        "damping_factors": damping,
-        "inertance_factors": inertance,
+        "row_factors": axis_factors[0],
+        "column_factors": axis_factors[1],
+        "element_factors": varied,
         "grid": grids[index],
         "grids": grids,
         "optimum": optimum,
         "default": default,
         "worst": worst,
-        "worst_factors": {"damping": damping[where[0]], "inertance": inertance[where[1]]},
+        "worst_factors": {element: varied[element][where[i]] for i, element in enumerate(axes) if element},
         "worst_change_percent": 100.0 * (worst / optimum - 1.0),
         "improvement_vs_default_percent": 100.0 * (worst / default - 1.0),
         "optimum_improvement_percent": 100.0 * (optimum / default - 1.0),
         "limits": record["limits"],
         "worst_constraint_ratio": {
-            name: float(np.max(np.array(grids[name])) / limit) for name, limit in record["limits"].items() if limit
+            name: float(np.max(np.array(grids[name])) / limit)
+            for name, limit in record["limits"].items()
+            if limit and name in grids
         },
     }
 
@@ -268,12 +485,18 @@ class Study:
         ``summary(records) -> rows`` (see :mod:`iwmlib.studies.summary`).
     description : str
         What it does, and where in the paper.
+    options : callable, optional
+        ``options(given, profile) -> resolved``: checks the study's own
+        options (:func:`run_study`'s ``options``) and fills in their
+        defaults; the resolved options enter the run key. None: the study
+        takes no options.
     """
 
     name: str
     run: Callable[[Context], list[dict]]
     summary: Callable[[Sequence[Mapping]], list[dict]]
     description: str
+    options: Callable[[Mapping, Profile], dict] | None = None
 
 
 #: The studies, in dependency order.
@@ -285,7 +508,25 @@ CATALOGUE: dict[str, Study] = {
         Study("strut", _study_strut, summary.summarise_strut, "strut layouts for J1 and J3 (Sec. 4.1, Table 5)"),
         Study("relaxation", _study_relaxation, summary.summarise_relaxation, "Jm limit relaxed (Sec. 4.2, Fig. 5)"),
         Study("all", _study_all, summary.summarise_all, "all parameters for J1 and J3 (Sec. 4.3, Table 6)"),
-        Study("sensitivity", _study_sensitivity, summary.summarise_sensitivity, "+-20 % grids (Sec. 5, Figs. 6-7)"),
+        Study(
+            "sensitivity",
+            _study_sensitivity,
+            summary.summarise_sensitivity,
+            "grids of +-span of any one or two elements; +-20 % of damping and inertance (Sec. 5, Figs. 6-7)",
+            _check_sensitivity_options,
+        ),
+        Study(
+            "fullband",
+            _study_fullband,
+            summary.summarise_fullband,
+            "beyond the paper: the bushes and all parameters for the full-band gap Jm_H2",
+        ),
+        Study(
+            "pareto",
+            _study_pareto,
+            summary.summarise_pareto,
+            "beyond the paper: J1-Jm, J3-Jm and J1-J3 fronts, all parameters and the strut alone",
+        ),
     )
 }
 #: Study names, in dependency order.
@@ -311,6 +552,18 @@ def _check_layouts(layouts: Sequence[str] | None, profile: Profile) -> tuple[str
     return names
 
 
+def _check_options(name: str, options: Mapping | None, profile: Profile) -> dict:
+    """A study's options, checked and resolved; {} for a study that takes none."""
+    if options is not None and not isinstance(options, Mapping):
+        raise ValueError(f"options must be a mapping of option name to value, got {options!r}")
+    check = CATALOGUE[name].options
+    if check is None:
+        if options:
+            raise ValueError(f"study {name!r} takes no options, got {', '.join(options)}")
+        return {}
+    return check(dict(options or {}), profile)
+
+
 def run_inputs(ctx: Context) -> dict:
     """Everything that determines a study run's records (the key of its result file)."""
     defaults = VehicleParameters().as_dict()
@@ -325,6 +578,7 @@ def run_inputs(ctx: Context) -> dict:
         "seed": ctx.seed,
         "layouts": list(ctx.layouts),
         "algorithm": algorithm_settings(),
+        **({"options": dict(ctx.options)} if ctx.options else {}),
     }
 
 
@@ -339,6 +593,7 @@ def _context(
     results_dir: str | os.PathLike,
     progress: bool,
     layouts: Sequence[str] | None,
+    options: Mapping | None = None,
 ) -> Context:
     _check_name(name)
     if profile not in PROFILES:
@@ -361,6 +616,7 @@ def _context(
         results_dir=Path(results_dir),
         progress=progress,
         layouts=_check_layouts(layouts, PROFILE_SETTINGS[profile]),
+        options=_check_options(name, options, PROFILE_SETTINGS[profile]),
     )
 
 
@@ -392,6 +648,7 @@ def run_study(
     results_dir: str | os.PathLike = "results",
     progress: bool = True,
     layouts: Sequence[str] | None = None,
+    options: Mapping | None = None,
 ) -> list[dict]:
     """Run (or resume, or read from the cache) one study.
 
@@ -418,6 +675,13 @@ def run_study(
     layouts : sequence of str, optional
         Override of the profile's layout subset (for every location, and
         for the studies this one depends on).
+    options : mapping, optional
+        The study's own options (they enter the run key; the studies it
+        depends on run with theirs at their defaults). ``sensitivity``:
+        ``elements`` (one or two of ``"k"``, ``"c"``, ``"b"``; default
+        ``["c", "b"]``), ``span`` (relative variation, 0 < span < 1;
+        default the profile's ``spread``, 0.2) and ``grid`` (odd points per
+        axis; default the profile's).
 
     Returns
     -------
@@ -429,13 +693,13 @@ def run_study(
     Raises
     ------
     ValueError
-        For an unknown study, profile, method or layout, or a bad seed or
-        number of jobs.
+        For an unknown study, profile, method or layout, or a bad seed,
+        number of jobs or option.
     OSError
         If the results directory cannot be written and something had to be
         computed or stored.
     """
-    ctx = _context(name, profile, params, road, method, seed, n_jobs, results_dir, progress, layouts)
+    ctx = _context(name, profile, params, road, method, seed, n_jobs, results_dir, progress, layouts, options)
     ctx.results_dir.mkdir(
         parents=True, exist_ok=True
     )  # a path that cannot be a directory fails here, not after the work
@@ -455,6 +719,7 @@ def load_study(
     seed: int = 0,
     results_dir: str | os.PathLike = "results",
     layouts: Sequence[str] | None = None,
+    options: Mapping | None = None,
 ) -> list[dict]:
     """Records of the stored run of a study with exactly these inputs (see :func:`run_study`).
 
@@ -465,7 +730,7 @@ def load_study(
     FileNotFoundError
         If no run with these inputs is stored in ``results_dir``.
     """
-    ctx = _context(name, profile, params, road, method, seed, 1, results_dir, False, layouts)
+    ctx = _context(name, profile, params, road, method, seed, 1, results_dir, False, layouts, options)
     inputs = run_inputs(ctx)
     records = read_run(ctx.results_dir, name, inputs)
     if records is None:
@@ -486,12 +751,13 @@ def result_path(
     seed: int = 0,
     results_dir: str | os.PathLike = "results",
     layouts: Sequence[str] | None = None,
+    options: Mapping | None = None,
 ) -> Path:
     """Where :func:`run_study` stores the run of study ``name`` with these inputs.
 
     Returns ``<results_dir>/<study>/<key>.json`` (see :mod:`iwmlib.studies.store`).
     """
-    ctx = _context(name, profile, params, road, method, seed, 1, results_dir, False, layouts)
+    ctx = _context(name, profile, params, road, method, seed, 1, results_dir, False, layouts, options)
     return run_path(ctx.results_dir, name, run_key(run_inputs(ctx)))
 
 

@@ -28,6 +28,10 @@ __all__ = [
     "GROUP_STRUT",
     "GROUP_RELAXATION",
     "GROUP_ALL",
+    "FULLBAND_MIN_H2",
+    "FULLBAND_H2_HELD",
+    "ALL_PARAMETER_GROUP_PREFIX",
+    "FullbandRecord",
     "pair_rank_group",
     "STAGE_FULL",
     "STAGE_SCREEN",
@@ -45,6 +49,14 @@ __all__ = [
     "best_by_pair",
     "relaxation_curve",
     "relaxation_reach",
+    "FULLBAND_PAPER",
+    "fullband_optima",
+    "PARETO_FRONTS",
+    "PARETO_ALL",
+    "PARETO_STRUT",
+    "nondominated",
+    "knee",
+    "pareto_front",
 ]
 
 #: Version of the study result files (:mod:`iwmlib.studies.store`) and of these records.
@@ -59,6 +71,24 @@ GROUP_STRUT = "strut"
 GROUP_RELAXATION = "relaxation"
 GROUP_ALL = "all"
 
+#: Problems of the ``fullband`` study: (a) the full-band gap Jm_H2 minimised with J1, J3 held at their
+#: defaults (Jm free); (b) the paper's Jm minimised with J1, J3 and also Jm_H2 held at their defaults.
+FULLBAND_MIN_H2 = "min Jm_H2"
+FULLBAND_H2_HELD = "min Jm, Jm_H2 held"
+#: Label of the paper's own Jm problem (J1, J3 held; Jm_H2 free) among the ``fullband`` optima.
+FULLBAND_PAPER = "paper: min Jm"
+#: Fronts of the ``pareto`` study: name -> (minimised index, epsilon-constrained index, index held at its default).
+PARETO_FRONTS: dict[str, tuple[str, str, str]] = {
+    "J1-Jm": ("J1", "Jm", "J3"),
+    "J3-Jm": ("J3", "Jm", "J1"),
+    "J1-J3": ("J1", "J3", "Jm"),
+}
+#: Design sets of the ``pareto`` study: all parameters (strut and both bushes), the strut alone.
+PARETO_ALL = "all parameters"
+PARETO_STRUT = "strut"
+#: Groups of the all-parameter designs (the strut with the k-th best bush pair, :func:`pair_rank_group`).
+ALL_PARAMETER_GROUP_PREFIX = "pair "
+
 #: Stages: a single full-budget optimisation; the screening, shortlist and refining stages.
 STAGE_FULL = "full"
 STAGE_SCREEN = "screen"
@@ -71,7 +101,7 @@ BUSHES: tuple[str, ...] = ("stator_bush", "rotor_bush")
 
 def pair_rank_group(rank: int) -> str:
     """Group of the all-parameter Jm study built on the ``rank``-th best bush pair (``"pair 1"``)."""
-    return f"{GROUP_PAIR} {rank}"
+    return f"{ALL_PARAMETER_GROUP_PREFIX}{rank}"
 
 
 class AbsorberRecord(TypedDict, total=False):
@@ -130,8 +160,26 @@ class StudyRecord(OptimisationRecord):
     key: str  # cache key of the optimisation
 
 
+class Jm_H2Check(TypedDict):
+    """Jm_H2 of a design by a second method (the state-space Lyapunov route)."""
+
+    method: str  # "state-space"
+    Jm_H2: float  # [m]
+    rel_diff: float  # |second - polynomial| / polynomial [relative]
+    exact_Jm_H2: float | None  # [m], exact rational H2 solve, where the state-space route disagreed
+    exact_rel_diff: float | None  # [relative]
+    ok: bool  # rel_diff <= iwmlib.optimise.CROSSCHECK_RTOL, or exact_rel_diff <= 1e-9
+
+
+class FullbandRecord(StudyRecord):
+    """A record of the ``fullband`` study: a study record, its problem and the second-method Jm_H2."""
+
+    problem: str  # FULLBAND_MIN_H2 or FULLBAND_H2_HELD
+    Jm_H2_check: Jm_H2Check
+
+
 class SensitivityRecord(TypedDict):
-    """A grid of the sensitivity study: damping and inertance of one location varied."""
+    """A grid of the sensitivity study: one or two elements of one location varied (by default c and b)."""
 
     study: str
     case: str  # "strut-J1", "strut-J3", "G-Jm", "Y-Jm"
@@ -143,10 +191,13 @@ class SensitivityRecord(TypedDict):
     strut: AbsorberRecord
     stator_bush: AbsorberRecord
     rotor_bush: AbsorberRecord
-    factors: list[float]
-    damping_factors: list[float]
-    inertance_factors: list[float]
-    grid: list[list[float]]  # the index over the grid [SI]
+    elements: list[str]  # the varied element symbols ("k", "c", "b"): grid rows, then columns
+    span: float  # relative variation of each element (0.2 = +-20 %)
+    factors: list[float]  # the factors of each varied element
+    row_factors: list[float]  # factors of elements[0] ([1.0] if the absorber lacks it)
+    column_factors: list[float]  # factors of elements[1] ([1.0] if none or the absorber lacks it)
+    element_factors: dict[str, list[float]]  # {symbol: factors} of each element asked for
+    grid: list[list[float]]  # the index over the grid [SI], rows x columns
     grids: dict[str, list[list[float]]]  # every index over the grid [SI]
     optimum: float  # [SI]
     default: float  # [SI]
@@ -255,13 +306,15 @@ def best_pair(records: Iterable[Mapping]) -> dict:
     return best(records, "Jm", {"group": GROUP_PAIR})
 
 
-def best_by_pair(records: Iterable[Mapping], group: str | None = None) -> dict[tuple[str, str], dict]:
-    """Lowest-Jm feasible record of each (G, Y) layout pair."""
+def best_by_pair(
+    records: Iterable[Mapping], group: str | None = None, index: str = "Jm"
+) -> dict[tuple[str, str], dict]:
+    """Feasible record of each (G, Y) layout pair with the lowest ``index`` (Jm by default)."""
     found: dict[tuple[str, str], dict] = {}
     for rec in records:
         if rec["feasible"] and (group is None or rec.get("group") == group):
             pair = (rec["stator_bush"]["layout"], rec["rotor_bush"]["layout"])
-            if pair not in found or rec["Jm"] < found[pair]["Jm"]:
+            if pair not in found or rec[index] < found[pair][index]:
                 found[pair] = rec
     return found
 
@@ -292,3 +345,76 @@ def relaxation_reach(records: Iterable[Mapping], objective: str, tolerance_pp: f
     reach = min((r for r in finite if r["improvement"][objective] <= target), key=lambda r: r["relaxation"])
     removed = next((r for r in curve if r["relaxation"] is None), None)
     return {"best": top, "reach": reach, "removed": removed}
+
+
+def fullband_optima(fullband: Sequence[Mapping], bushes: Sequence[Mapping], jm_all: Sequence[Mapping]) -> list[dict]:
+    """The optima the ``fullband`` chapter compares, for each problem: damper bushes, best pair, all parameters.
+
+    Problems: the paper's (:data:`FULLBAND_PAPER`: ``bushes`` and ``jm_all``
+    records, Jm minimised, J1 and J3 held), then :data:`FULLBAND_MIN_H2`
+    and :data:`FULLBAND_H2_HELD` (``fullband`` records).
+
+    Returns
+    -------
+    list of dict
+        ``{"problem": str, "design": str, "record": dict}``; a design
+        without a feasible record is left out.
+    """
+    out = []
+    sources = {
+        FULLBAND_PAPER: (list(bushes), list(jm_all)),
+        FULLBAND_MIN_H2: ([r for r in fullband if r.get("problem") == FULLBAND_MIN_H2],) * 2,
+        FULLBAND_H2_HELD: ([r for r in fullband if r.get("problem") == FULLBAND_H2_HELD],) * 2,
+    }
+    for problem, (bush_recs, all_recs) in sources.items():
+        if not bush_recs:
+            continue
+        objective = bush_recs[0]["objective"]
+
+        def damper_pair(r: Mapping) -> bool:
+            return r.get("group") == GROUP_DAMPER and optimised_slots(r) == list(BUSHES)
+
+        queries = (
+            ("damper bushes", bush_recs, damper_pair),
+            ("best bush pair", bush_recs, {"group": GROUP_PAIR}),
+            ("all parameters", all_recs, lambda r: str(r.get("group", "")).startswith(ALL_PARAMETER_GROUP_PREFIX)),
+        )
+        for design, recs, where in queries:
+            rec = find_best(recs, objective=objective, where=where)
+            if rec is not None:
+                out.append({"problem": problem, "design": design, "record": rec})
+    return out
+
+
+def nondominated(points: Sequence[Sequence[float]]) -> list[bool]:
+    """For each (x, y) point (both minimised): True if no other point is at least as good in both and better in one.
+
+    Equal points are all kept.
+    """
+    import numpy as np
+
+    p = np.asarray(points, dtype=float).reshape(-1, 2)
+    le = np.all(p[:, None, :] <= p[None, :, :], axis=2)  # le[j, i]: j at least as good as i
+    lt = np.any(p[:, None, :] < p[None, :, :], axis=2)
+    return [not bool(np.any(le[:, i] & lt[:, i])) for i in range(len(p))]
+
+
+def knee(points: Sequence[Sequence[float]]) -> int:
+    """Index of the knee of a front of (x, y) points: the point farthest below the line joining its two ends.
+
+    The coordinates are first scaled to [0, 1] between the ends; on that scale the knee minimises
+    x + y (the farthest point from the chord x + y = 1).
+    """
+    import numpy as np
+
+    p = np.asarray(points, dtype=float).reshape(-1, 2)
+    span = np.ptp(p, axis=0)
+    scaled = (p - p.min(axis=0)) / np.where(span > 0, span, 1.0)
+    return int(np.argmin(scaled.sum(axis=1)))
+
+
+def pareto_front(records: Iterable[Mapping], front: str, design_set: str) -> list[dict]:
+    """Nondominated records of one front of the ``pareto`` study, by rising minimised index."""
+    mine = [r for r in records if r.get("front") == front and r.get("design_set") == design_set and r["nondominated"]]
+    x = PARETO_FRONTS[front][0]
+    return sorted(mine, key=lambda r: r[x])

@@ -11,12 +11,32 @@ from collections.abc import Mapping, Sequence
 
 from ..paper import PAPER_RESULTS
 from ..quantities import INDICES
-from .records import BUSHES, best_damper, best_pair, best_single, case_label, find_best, relaxation_curve
+from .records import (
+    ALL_PARAMETER_GROUP_PREFIX,
+    BUSHES,
+    FULLBAND_H2_HELD,
+    FULLBAND_MIN_H2,
+    GROUP_DAMPER,
+    GROUP_PAIR,
+    PARETO_ALL,
+    PARETO_FRONTS,
+    PARETO_STRUT,
+    best_damper,
+    best_pair,
+    best_single,
+    case_label,
+    find_best,
+    optimised_slots,
+    pareto_front,
+    relaxation_curve,
+)
 
 __all__ = [
     "summary_row",
     "summarise_bushes",
     "summarise_jm_all",
+    "summarise_fullband",
+    "summarise_pareto",
     "summarise_strut",
     "summarise_relaxation",
     "summarise_all",
@@ -69,6 +89,45 @@ def summarise_bushes(records: Sequence[Mapping]) -> list[dict]:
     return rows
 
 
+def summarise_fullband(records: Sequence[Mapping]) -> list[dict]:
+    """For each problem of the ``fullband`` study: damper bushes, best bush pair, best all-parameter design.
+
+    Each row gives the problem's objective; a second row gives the other gap index (Jm or Jm_H2).
+    """
+    rows = []
+    for problem in (FULLBAND_MIN_H2, FULLBAND_H2_HELD):
+        mine = [rec for rec in records if rec.get("problem") == problem]
+        if not mine:
+            continue
+        objective = mine[0]["objective"]
+        other = "Jm" if objective == "Jm_H2" else "Jm_H2"
+        for label, where in (
+            ("damper G+Y", lambda r: r["group"] == GROUP_DAMPER and optimised_slots(r) == list(BUSHES)),
+            ("best bush pair", {"group": GROUP_PAIR}),
+            ("all parameters", lambda r: r["group"].startswith(ALL_PARAMETER_GROUP_PREFIX)),
+        ):
+            rec = find_best(mine, objective=objective, where=where)
+            if rec:
+                rows.append(summary_row(f"{problem}: {label}", rec))
+                rows.append(summary_row(f"{problem}: {label} ({other})", rec, index=other))
+    return rows
+
+
+def summarise_pareto(records: Sequence[Mapping]) -> list[dict]:
+    """The two ends and the knee of each front of the ``pareto`` study (both indices of each)."""
+    rows = []
+    for design_set in (PARETO_ALL, PARETO_STRUT):
+        for front, (x, y, _) in PARETO_FRONTS.items():
+            mine = pareto_front(records, front, design_set)
+            if not mine:
+                continue
+            picks = (("lowest " + x, mine[0]), ("knee", next(r for r in mine if r["knee"])), ("lowest " + y, mine[-1]))
+            for label, rec in picks:
+                for index in (x, y):
+                    rows.append(summary_row(f"{design_set} {front}: {label} ({index})", rec, index=index))
+    return rows
+
+
 def summarise_jm_all(records: Sequence[Mapping]) -> list[dict]:
     """The best all-parameter design for Jm."""
     rec = find_best(records, objective="Jm")
@@ -117,7 +176,7 @@ def summarise_sensitivity(records: Sequence[Mapping]) -> list[dict]:
         entry = PAPER_RESULTS.get(f"sensitivity.{rec['case']}")
         rows.append(
             {
-                "label": f"{rec['case']} worst of +-{100 * (rec['factors'][-1] - 1):.0f} %",
+                "label": f"{rec['case']} worst of {'/'.join(rec['elements'])} +-{100 * rec['span']:.0f} %",
                 "case": rec["source_case"],
                 "index": rec["index"],
                 "value": rec["worst"],
