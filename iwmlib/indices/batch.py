@@ -119,18 +119,29 @@ def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
         NaN where the refined float solve has not converged to ~1e-11
         (an ill-conditioned system: a nearly undamped mode); the caller
         then uses :func:`iwmlib.indices.rational.h2_squared_exact`.
+
+    Notes
+    -----
+    Every scaling is a power of two: the frequency scale w0 (s = w0 sigma,
+    w0 the geometric mean of the pole magnitudes rounded to a power of
+    two), the normalisation of the coefficients and the row and column
+    equilibration. The float system is therefore exactly the system of the
+    given coefficients, its right-hand side (products of coefficients) is
+    formed in ``numpy.longdouble`` and the residuals of the refinement too,
+    so the refined solve converges to the exact H2 norm of the coefficients
+    (to ~1e-15 relative on the optimiser's bound corners; the browser
+    port's double-double arithmetic does the same).
     """
     N, n1 = den.shape
     n = n1 - 1
-    # scale s = w0 * sigma with w0 the geometric mean of the pole magnitudes
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         w0 = np.abs(den[:, 0] / den[:, -1]) ** (1.0 / n)
-    w0 = np.where(np.isfinite(w0) & (w0 > 0), w0, 1.0)
-    a = poly.scale(den, w0)
-    bnum = poly.scale(num, w0[:, None])
-    norm = np.abs(a).max(axis=-1)
+    w0 = _power_of_two(np.where(np.isfinite(w0) & (w0 > 0), w0, 1.0))
+    powers = w0[:, None] ** np.arange(n1)  # exact: powers of two
+    a = den * powers
+    norm = _power_of_two(np.abs(a).max(axis=-1))
     a = a / norm[:, None]
-    bnum = bnum / norm[:, None, None]
+    bnum = num * (powers[:, None, : num.shape[-1]] / norm[:, None, None])
     # matrix: row m (power s^{2m}), column j: 2 (-1)^j a_{2m-j}
     m_idx = np.arange(n)[:, None]
     j_idx = np.arange(n)[None, :]
@@ -138,10 +149,10 @@ def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
     valid = (k >= 0) & (k <= n)
     sign = 2.0 * (-1.0) ** j_idx
     mat = np.where(valid, sign * a[:, np.clip(k, 0, n)], 0.0)
-    # rhs: coefficients s^{2m} of B(s) B(-s)
-    bb = poly.mul(bnum, poly.mirror(bnum))[..., ::2]  # (N, p, <= n)
-    rhs = np.zeros((N, n, bnum.shape[1]))
-    rhs[:, : bb.shape[-1], :] = np.swapaxes(bb, 1, 2)[:, :n, :]
+    # rhs: coefficients s^{2m} of B(s) B(-s), in long double
+    bb = _even_square(bnum)  # (N, p, <= n)
+    rhs = np.zeros((N, n, bnum.shape[1]), dtype=np.longdouble)
+    rhs[:, : min(n, bb.shape[-1]), :] = np.swapaxes(bb, 1, 2)[:, :n, :]
     # equilibrate rows, then columns (the unknowns), by powers of two (exact)
     row = _power_of_two(np.abs(mat).max(axis=2, keepdims=True))
     mat = mat / row
@@ -149,11 +160,35 @@ def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
     col = _power_of_two(np.abs(mat).max(axis=1, keepdims=True))
     mat = mat / col
     y, change = _refined_solve(mat, rhs)
-    x = y / np.swapaxes(col, 1, 2)
-    result = x[:, n - 1, :] / a[:, n, None] * w0[:, None]
-    converged = np.all(change[:, n - 1, :] <= 1e-11 * np.abs(y[:, n - 1, :]), axis=1)
+    last = y[:, n - 1, :]
+    result = last / col[:, 0, n - 1, None] / a[:, n, None] * w0[:, None]
+    converged = np.all(change[:, n - 1, :] <= 1e-11 * np.abs(last), axis=1)
     result[~converged] = np.nan
     return result
+
+
+def _even_square(b: np.ndarray) -> np.ndarray:
+    """Coefficients of s^0, s^2, s^4, ... of b(s) b(-s), in ``numpy.longdouble``.
+
+    Parameters
+    ----------
+    b : ndarray, shape (..., m)
+        Ascending coefficients.
+
+    Returns
+    -------
+    ndarray of longdouble, shape (..., m)
+        Entry i multiplies s^(2 i). Formed in long double (64-bit mantissa
+        on x86, plain float64 elsewhere), so each coefficient carries far
+        less rounding than the float64 solve that uses it.
+    """
+    bl = np.asarray(b).astype(np.longdouble)
+    m = bl.shape[-1]
+    mirrored = bl * (-1.0) ** np.arange(m)
+    full = np.zeros(bl.shape[:-1] + (2 * m - 1,), dtype=np.longdouble)
+    for i in range(m):
+        full[..., i : i + m] += bl[..., i, None] * mirrored
+    return full[..., ::2]
 
 
 def _power_of_two(x: np.ndarray) -> np.ndarray:
@@ -163,14 +198,21 @@ def _power_of_two(x: np.ndarray) -> np.ndarray:
 
 
 def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> tuple[np.ndarray, np.ndarray]:
-    """Batched LU solve with iterative refinement, and its last correction.
+    """Batched solve with iterative refinement, and its last correction.
 
     The Hurwitz-type systems of stiff designs are ill-conditioned; without
     refinement J1 loses up to ~1e-4 relative in the corners of the design
-    space, with two steps it is within ~1e-13 of exact rational arithmetic
-    (tests/test_exact_truth.py). The residual rhs - mat @ x is formed in
-    ``numpy.longdouble`` (80-bit on x86, plain float64 elsewhere), which
-    keeps the refinement converging for condition numbers close to 1/eps.
+    space. The inverse of each matrix is formed once (one batched LAPACK
+    call) and reused for every correction; the residual rhs - mat @ x is
+    formed in ``numpy.longdouble`` (80-bit on x86, plain float64
+    elsewhere), which keeps the refinement converging for condition
+    numbers close to 1/eps.
+
+    Parameters
+    ----------
+    mat : ndarray, shape (N, n, n)
+    rhs : ndarray, shape (N, n, p)
+        Float64 or long double.
 
     Returns
     -------
@@ -180,27 +222,29 @@ def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> tuple[np
         Magnitude of the last correction: small where refinement has
         converged, comparable to x where the system is too ill-conditioned.
     """
-    try:
-        x = np.linalg.solve(mat, rhs)
-    except np.linalg.LinAlgError:  # some system is singular: solve one by one
-        x = np.full(rhs.shape, np.nan)
-        for i in range(len(mat)):
-            try:
-                x[i] = np.linalg.solve(mat[i], rhs[i])
-            except np.linalg.LinAlgError:
-                pass
-    ok = np.all(np.isfinite(x), axis=(1, 2))
-    change_all = np.full(rhs.shape, np.inf)
-    mat, rhs, x_all, x = mat[ok], rhs[ok], x, x[ok]
-    mat_l = mat.astype(np.longdouble)
     rhs_l = rhs.astype(np.longdouble)
-    for _ in range(steps):
-        residual = rhs_l - np.einsum("nij,njk->nik", mat_l, x.astype(np.longdouble))
-        correction = np.linalg.solve(mat, residual.astype(float))
-        x = (x.astype(np.longdouble) + correction).astype(float)
-    change_all[ok] = np.abs(correction)
-    x_all[ok] = x
-    return x_all, change_all
+    with np.errstate(all="ignore"):
+        try:
+            inv = np.linalg.inv(mat)
+        except np.linalg.LinAlgError:  # some system is singular: invert one by one
+            inv = np.full(mat.shape, np.nan)
+            for i in range(len(mat)):
+                try:
+                    inv[i] = np.linalg.inv(mat[i])
+                except np.linalg.LinAlgError:
+                    pass
+        x = inv @ rhs_l.astype(float)
+        mat_l = mat.astype(np.longdouble)
+        change = np.full(x.shape, np.inf)
+        for _ in range(steps):
+            residual = rhs_l - mat_l @ x.astype(np.longdouble)
+            correction = inv @ residual.astype(float)
+            x = x + correction
+            change = np.abs(correction)
+    bad = ~np.all(np.isfinite(x), axis=(1, 2))
+    x[bad] = np.nan
+    change[bad] = np.inf
+    return x, change
 
 
 class BatchEvaluator:
@@ -419,20 +463,44 @@ class BatchEvaluator:
         """The paper's Eq. 6 sum for every design of the batch [m].
 
         N(j w) and D(j w) are evaluated through their even and odd parts,
-        polynomials in x = (w / w_ref)^2 on [0, 1], by one matrix product
-        each with the fixed Vandermonde matrix of the grid.
+        polynomials in x = (w / w_ref)^2 on [0, 1]: the four coefficient
+        sets of a block of designs are stacked and multiplied at once with
+        the fixed Vandermonde matrix of the grid (one matrix product per
+        block, in blocks that keep the work arrays in cache). Forming
+        |N(j w)|^2 and |D(j w)|^2 as polynomials in x instead would square
+        the condition number of the evaluation near a lightly damped mode
+        (measured: Jm off by up to 3e-5 on random inerter designs, against
+        1e-11 this way).
         """
         parts = []
         for c in (num, den):
             c = poly.scale(c, self._omega_ref)  # s = w_ref * sigma
-            even = c[:, 0::2] * (-1.0) ** np.arange(c[:, 0::2].shape[-1])
-            odd = c[:, 1::2] * (-1.0) ** np.arange(c[:, 1::2].shape[-1])
-            re = even @ self._vandermonde(even.shape[-1])
-            im = (odd @ self._vandermonde(odd.shape[-1])) * self._sqrt_x if odd.shape[-1] else 0.0
-            parts.append(re * re + im * im)
+            for half in (c[:, 0::2], c[:, 1::2]):
+                parts.append(half * (-1.0) ** np.arange(half.shape[-1]))
+        terms = max(p.shape[-1] for p in parts)
+        count = len(num)
+        coeffs = np.zeros((count, 4, terms))
+        for i, p in enumerate(parts):
+            coeffs[:, i, : p.shape[-1]] = p
+        vander = self._vandermonde(terms)
+        x = self._x
+        total = np.empty(count)
+        block = self.jm_block
         with np.errstate(all="ignore"):
-            total = np.sum(parts[0] / parts[1], axis=1)
+            for start in range(0, count, block):
+                stop = min(count, start + block)
+                v = (coeffs[start:stop].reshape(-1, terms) @ vander).reshape(stop - start, 4, -1)
+                v *= v
+                num_sq = v[:, 1] * x
+                num_sq += v[:, 0]
+                den_sq = v[:, 3] * x
+                den_sq += v[:, 2]
+                num_sq /= den_sq
+                total[start:stop] = num_sq.sum(axis=1)
         return np.sqrt(2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step * total)
+
+    #: Designs per block of the Jm sum (keeps its (block, 1571) arrays in cache).
+    jm_block = 128
 
     def _vandermonde(self, terms: int) -> np.ndarray:
         if terms not in self._vander_cache:
