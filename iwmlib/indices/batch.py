@@ -316,6 +316,7 @@ class BatchEvaluator:
         self._x = (omega / self._omega_ref) ** 2
         self._sqrt_x = np.sqrt(self._x)[None, :]
         self._vander_cache: dict[int, np.ndarray] = {}
+        self._tensor_cache: dict[tuple[int, ...], tuple[np.ndarray, dict[str, slice]]] = {}
 
     #: Designs evaluated together; bounds the memory of the Jm sum and keeps
     #: the work arrays in cache.
@@ -372,15 +373,40 @@ class BatchEvaluator:
             PQ[slot] = (np.broadcast_to(P, (count, P.shape[-1])), np.broadcast_to(Q, (count, Q.shape[-1])))
         return PQ
 
-    def _combine(self, name: str, PQ) -> np.ndarray:
-        total = None
-        for subset, coeff in zip(self._polys["subsets"], self._polys[name]):
-            term = coeff[None, :]
-            for slot in self._polys["slots"]:
-                P, Q = PQ[slot]
-                term = poly.mul(term, P if slot in subset else Q)
-            total = term if total is None else poly.add(total, term)
-        return total
+    def _combine_tensor(self, lengths: tuple[int, ...]) -> tuple[np.ndarray, dict[str, slice]]:
+        """The fixed trilinear map from the slots' (Q, P) coefficients to D and N.
+
+        Every output is sum over subsets S of a_S(s) prod_{i in S} P_i(s)
+        prod_{i not in S} Q_i(s), multilinear in the network coefficients.
+        With v_i = [Q_i, P_i] (zero-padded to ``lengths[i]`` each), every
+        output coefficient is a fixed linear function of the outer product
+        v_1 x v_2 x v_3: this returns that matrix (rows: the outer product,
+        flattened; columns: the outputs' coefficients side by side) and the
+        columns of each output.
+        """
+        if lengths in self._tensor_cache:
+            return self._tensor_cache[lengths]
+        slots = self._polys["slots"]
+        names = ["den", "acceleration", "tyre_force"] + (["gap"] if self.has_gap else [])
+        spread = sum(L - 1 for L in lengths)
+        columns, at = {}, 0
+        for name in names:
+            width = max(len(c) for c in self._polys[name]) + spread
+            columns[name] = slice(at, at + width)
+            at += width
+        tensor = np.zeros(tuple(2 * L for L in lengths) + (at,))
+        subsets = {frozenset(s): i for i, s in enumerate(self._polys["subsets"])}
+        for index in np.ndindex(*tensor.shape[:-1]):
+            which = [i // L for i, L in zip(index, lengths)]
+            shift = sum(i % L for i, L in zip(index, lengths))
+            subset = subsets[frozenset(slot for slot, w in zip(slots, which) if w)]
+            for name in names:
+                coeff = self._polys[name][subset]
+                start = columns[name].start + shift
+                tensor[index + (slice(start, start + len(coeff)),)] += coeff
+        out = (tensor.reshape(-1, at), columns)
+        self._tensor_cache[lengths] = out
+        return out
 
     def polynomials(self, values) -> dict[str, np.ndarray]:
         """Ascending coefficients of D(s) and each output's N(s), shape (N, .).
@@ -392,8 +418,26 @@ class BatchEvaluator:
 
     def _polynomials(self, by_slot, count: int) -> dict[str, np.ndarray]:
         PQ = self._network_polys(by_slot, count)
-        names = ["den", "acceleration", "tyre_force"] + (["gap"] if self.has_gap else [])
-        out = {name: self._combine(name, PQ) for name in names}
+        vectors = []
+        for slot in self._polys["slots"]:
+            P, Q = PQ[slot]
+            length = max(P.shape[-1], Q.shape[-1])
+            v = np.zeros((count, 2, length))
+            v[:, 0, : Q.shape[-1]] = Q
+            v[:, 1, : P.shape[-1]] = P
+            vectors.append(v.reshape(count, -1))
+        outer = vectors[0]
+        for v in vectors[1:]:
+            outer = (outer[:, :, None] * v[:, None, :]).reshape(count, -1)
+        tensor, columns = self._combine_tensor(tuple(v.shape[-1] // 2 for v in vectors))
+        flat = outer @ tensor
+        out = {name: flat[:, cols] for name, cols in columns.items()}
+        for name in out:
+            if name != "den":  # drop structurally zero top coefficients
+                c = out[name]
+                while c.shape[-1] > 1 and not c[:, -1].any():
+                    c = c[:, :-1]
+                out[name] = c
         den = out["den"]
         while den.shape[-1] > 1 and not den[:, -1].any():  # structural zeros
             den = den[:, :-1]
