@@ -44,7 +44,17 @@ from .definitions import jm_grid, jm_step
 from .rational import h2_squared_exact, is_hurwitz, multilinear_transfer_polynomials
 from .statespace import state_space_indices
 
-__all__ = ["BatchIndices", "BatchEvaluator", "h2_squared", "routh_stable"]
+__all__ = ["BatchIndices", "BatchEvaluator", "FALLBACKS", "ILL_CONDITIONED_RTOL", "h2_squared", "routh_stable"]
+
+#: Values of :class:`BatchEvaluator`'s ``fallback`` option.
+FALLBACKS = ("exact", "reject")
+#: Relative error bound of J1 or J3 above which a design is reported as
+#: ill-conditioned (:attr:`BatchIndices.ill_conditioned`).
+ILL_CONDITIONED_RTOL = 1e-9
+#: Bound on the rounding of a computed polynomial coefficient, relative to
+#: the sum of the magnitudes of its terms (a few units in the last place:
+#: the network coefficients, the vehicle coefficients and their sum).
+COEFFICIENT_ROUNDING = 4.0 * np.finfo(float).eps
 
 
 @dataclass(frozen=True)
@@ -61,12 +71,24 @@ class BatchIndices:
         Gap deformation, Eq. 6 [m]; None for a model without a motor.
     Jm_H2 : ndarray or None
         Full-band gap deformation, Eq. A9 [m], if requested.
+    uncertified : ndarray of bool or None
+        With ``fallback="reject"``: the designs set to ``inf`` because the
+        float route could not certify them (not necessarily unstable).
+    ill_conditioned : ndarray of bool
+        Designs whose J1 or J3 may be off by more than
+        :data:`ILL_CONDITIONED_RTOL` (relative) because the rounding of
+        their polynomial coefficients decides it (a mode damped at a ratio
+        of ~1e-12: the H2 norm of the float coefficients is computed
+        exactly, but those differ from the exact coefficients in the last
+        bit); a ``RuntimeWarning`` says how many.
     """
 
     J1: np.ndarray
     J3: np.ndarray
     Jm: np.ndarray | None
     Jm_H2: np.ndarray | None = None
+    uncertified: np.ndarray | None = None
+    ill_conditioned: np.ndarray | None = None
 
 
 def routh_stable(den: np.ndarray) -> np.ndarray:
@@ -103,7 +125,9 @@ def routh_stable(den: np.ndarray) -> np.ndarray:
     return ok & np.all(np.isfinite(r0), axis=-1)
 
 
-def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
+def h2_squared(
+    num: np.ndarray, den: np.ndarray, num_error: np.ndarray | None = None, den_error: np.ndarray | None = None
+) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
     """Squared H2 norms (1/2pi) int |num/den|^2 dw for a batch, several outputs.
 
     Parameters
@@ -112,13 +136,25 @@ def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
         Ascending numerator coefficients of p outputs, m <= n (strictly proper).
     den : ndarray, shape (N, n+1)
         Ascending denominator coefficients (Hurwitz).
+    num_error, den_error : ndarray, optional
+        Bounds on the absolute errors of the coefficients (shapes as
+        ``num`` and ``den``), e.g. their rounding. If given, a first-order
+        bound on the relative error of each result that they cause is
+        returned too.
 
     Returns
     -------
-    ndarray, shape (N, p)
+    h2 : ndarray, shape (N, p)
         NaN where the refined float solve has not converged to ~1e-11
         (an ill-conditioned system: a nearly undamped mode); the caller
         then uses :func:`iwmlib.indices.rational.h2_squared_exact`.
+    relative_error : ndarray, shape (N, p)
+        Only with ``num_error`` and ``den_error``: sum over the
+        coefficients of |d h2 / d coefficient| times its error bound,
+        divided by h2 (an adjoint of the solve; the solve itself is
+        accurate to ~1e-15). A design with a very lightly damped mode has
+        an H2 norm that the last bits of its coefficients decide: this is
+        how it is recognised.
 
     Notes
     -----
@@ -159,12 +195,31 @@ def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
     rhs = rhs / row
     col = _power_of_two(np.abs(mat).max(axis=1, keepdims=True))
     mat = mat / col
-    y, change = _refined_solve(mat, rhs)
+    y, change, inv = _refined_solve(mat, rhs)
     last = y[:, n - 1, :]
     result = last / col[:, 0, n - 1, None] / a[:, n, None] * w0[:, None]
     converged = np.all(change[:, n - 1, :] <= 1e-11 * np.abs(last), axis=1)
     result[~converged] = np.nan
-    return result
+    if num_error is None or den_error is None:
+        return result
+    # first-order error propagation through mat y = rhs by the adjoint
+    # lam = e_{n-1}^T mat^-1: |dy_{n-1}| <= |lam| (|dmat| |y| + |drhs|)
+    ea = den_error * powers / norm[:, None]
+    emat = np.where(valid, 2.0 * ea[:, np.clip(k, 0, n)], 0.0) / row / col
+    eb = num_error * (powers[:, None, : num.shape[-1]] / norm[:, None, None])
+    m = bnum.shape[-1]
+    full = np.zeros(bnum.shape[:-1] + (2 * m - 1,))
+    for i in range(m):
+        full[..., i : i + m] += 2.0 * np.abs(bnum[..., i, None]) * eb
+    erhs = np.zeros((N, n, bnum.shape[1]))
+    even = full[..., ::2]
+    erhs[:, : min(n, even.shape[-1]), :] = np.swapaxes(even, 1, 2)[:, :n, :]
+    erhs = erhs / row
+    lam = np.abs(inv[:, n - 1, :])  # (N, n)
+    with np.errstate(all="ignore"):
+        dy = np.einsum("nm,nmp->np", lam, emat @ np.abs(y) + erhs)
+        rel = dy / np.abs(last) + (ea[:, n] / np.abs(a[:, n]))[:, None]
+    return result, rel
 
 
 def _even_square(b: np.ndarray) -> np.ndarray:
@@ -197,7 +252,7 @@ def _power_of_two(x: np.ndarray) -> np.ndarray:
         return np.where(x > 0, np.exp2(np.round(np.log2(np.where(x > 0, x, 1.0)))), 1.0)
 
 
-def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> tuple[np.ndarray, np.ndarray]:
+def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Batched solve with iterative refinement, and its last correction.
 
     The Hurwitz-type systems of stiff designs are ill-conditioned; without
@@ -221,6 +276,8 @@ def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> tuple[np
     change : ndarray
         Magnitude of the last correction: small where refinement has
         converged, comparable to x where the system is too ill-conditioned.
+    inv : ndarray
+        The inverses (NaN where a matrix is singular).
     """
     rhs_l = rhs.astype(np.longdouble)
     with np.errstate(all="ignore"):
@@ -244,7 +301,7 @@ def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> tuple[np
     bad = ~np.all(np.isfinite(x), axis=(1, 2))
     x[bad] = np.nan
     change[bad] = np.inf
-    return x, change
+    return x, change, inv
 
 
 class BatchEvaluator:
@@ -266,6 +323,20 @@ class BatchEvaluator:
         Frequencies of the Jm sum [rad/s]; the paper's grid by default.
     with_jm_h2 : bool
         Also compute Jm,H2.
+    fallback : {"exact", "reject"}
+        What happens to a design that the float route cannot certify (the
+        float Routh test does not certify it stable, or the refined H2
+        solve does not converge: a nearly undamped mode, about 1 in 400
+        random inerter designs over the optimiser's bounds).
+        ``"exact"`` (default): decided by an exact Routh test and solved
+        exactly in rational arithmetic (milliseconds each). ``"reject"``:
+        its indices are set to ``inf`` without a warning and it is marked
+        in :attr:`BatchIndices.uncertified`, a conservative decision for a
+        search loop (such a design is never reported as feasible; every
+        reported optimum must be re-evaluated with ``"exact"``, e.g. by
+        :func:`iwmlib.indices.evaluate`). This mode also skips the
+        coefficient-rounding check (:attr:`BatchIndices.ill_conditioned`
+        is then all False).
 
     Examples
     --------
@@ -284,7 +355,11 @@ class BatchEvaluator:
         base: Design | None = None,
         jm_omega: np.ndarray | None = None,
         with_jm_h2: bool = False,
+        fallback: str = "exact",
     ) -> None:
+        if fallback not in FALLBACKS:
+            raise ValueError(f"unknown fallback {fallback!r}; use one of {', '.join(FALLBACKS)}")
+        self.fallback = fallback
         self.model = model or iwm_model()
         self.road = road or Road()
         self.base = base or Design()
@@ -416,7 +491,11 @@ class BatchEvaluator:
         """
         return self._polynomials(*self._values_by_slot(values))
 
-    def _polynomials(self, by_slot, count: int) -> dict[str, np.ndarray]:
+    def _polynomials(self, by_slot, count: int, errors: bool = False) -> dict[str, np.ndarray]:
+        """D and the N (see :meth:`polynomials`); with ``errors``, also
+        ``name + "_error"``: bounds on the rounding error of every
+        coefficient, COEFFICIENT_ROUNDING times the sum of the magnitudes
+        of the terms that form it."""
         PQ = self._network_polys(by_slot, count)
         vectors = []
         for slot in self._polys["slots"]:
@@ -432,16 +511,15 @@ class BatchEvaluator:
         tensor, columns = self._combine_tensor(tuple(v.shape[-1] // 2 for v in vectors))
         flat = outer @ tensor
         out = {name: flat[:, cols] for name, cols in columns.items()}
-        for name in out:
-            if name != "den":  # drop structurally zero top coefficients
-                c = out[name]
-                while c.shape[-1] > 1 and not c[:, -1].any():
-                    c = c[:, :-1]
-                out[name] = c
-        den = out["den"]
-        while den.shape[-1] > 1 and not den[:, -1].any():  # structural zeros
-            den = den[:, :-1]
-        out["den"] = den
+        for name in list(out):  # drop structurally zero top coefficients
+            c = out[name]
+            while c.shape[-1] > 1 and not c[:, -1].any():
+                c = c[:, :-1]
+            out[name] = c
+        if errors:
+            bound = COEFFICIENT_ROUNDING * (np.abs(outer) @ np.abs(tensor))
+            for name, cols in columns.items():
+                out[name + "_error"] = bound[:, cols][:, : out[name].shape[-1]]
         return out
 
     def __call__(self, values) -> BatchIndices:
@@ -462,45 +540,83 @@ class BatchEvaluator:
         """
         by_slot, count = self._values_by_slot(values)
         keys = ["J1", "J3"] + (["Jm"] if self.has_gap else []) + (["Jm_H2"] if self.has_gap and self.with_jm_h2 else [])
+        keys += ["uncertified", "ill_conditioned"]
         result = {key: np.empty(count) for key in keys}
         for start in range(0, count, self.chunk_size):
             rows = slice(start, min(count, start + self.chunk_size))
             chunk = {slot: {sym: v[rows] for sym, v in vals.items()} for slot, vals in by_slot.items()}
             for key, arr in self._evaluate_chunk(chunk, rows.stop - rows.start).items():
                 result[key][rows] = arr
+        uncertified = result.pop("uncertified").astype(bool)
+        ill = result.pop("ill_conditioned").astype(bool)
         uncertain = np.zeros(count, dtype=bool)
-        for key in keys:
+        for key in result:
             uncertain |= ~np.isfinite(result[key])
+        uncertain &= ~uncertified
         if uncertain.any():
             self._resolve(np.flatnonzero(uncertain), by_slot, result)
-        return BatchIndices(J1=result["J1"], J3=result["J3"], Jm=result.get("Jm"), Jm_H2=result.get("Jm_H2"))
+        if ill.any():
+            warnings.warn(
+                f"{int(ill.sum())} design(s) with a mode so lightly damped that the rounding of their polynomial "
+                f"coefficients may change J1 or J3 by more than {ILL_CONDITIONED_RTOL:g} (relative): see "
+                "BatchIndices.ill_conditioned",
+                RuntimeWarning,
+                stacklevel=2,
+            )
+        return BatchIndices(
+            J1=result["J1"],
+            J3=result["J3"],
+            Jm=result.get("Jm"),
+            Jm_H2=result.get("Jm_H2"),
+            uncertified=uncertified if self.fallback == "reject" else None,
+            ill_conditioned=ill,
+        )
 
     def _evaluate_chunk(self, by_slot, count: int) -> dict[str, np.ndarray]:
         """Indices of one chunk; NaN marks a design the fast path leaves open."""
-        polys = self._polynomials(by_slot, count)
+        check = self.fallback == "exact"
+        polys = self._polynomials(by_slot, count, errors=check)
         den = polys["den"]
         n = den.shape[1] - 1
         outputs = ["acceleration", "tyre_force"] + (["gap"] if (self.has_gap and self.with_jm_h2) else [])
         num = np.zeros((count, len(outputs), n))
+        num_error = np.zeros((count, len(outputs), n))
         for i, name in enumerate(outputs):
             if polys[name][:, n:].any():  # cannot happen for passive networks
                 raise ArithmeticError(f"{name} transfer function is not strictly proper")
             c = polys[name][:, :n]
             num[:, i, : c.shape[-1]] = c
+            if check:
+                num_error[:, i, : c.shape[-1]] = polys[name + "_error"][:, :n]
         with np.errstate(all="ignore"):
-            h2 = h2_squared(num, den)
+            if check:
+                h2, rel = h2_squared(num, den, num_error, polys["den_error"])
+            else:
+                h2, rel = h2_squared(num, den), np.zeros((count, len(outputs)))
             certified = routh_stable(den)
-            # nearly undamped modes: decide stability, and solve, exactly
-            for r in np.flatnonzero(~certified | np.any(np.isnan(h2), axis=1)):
-                certified[r] = is_hurwitz(den[r])
-                h2[r] = h2_squared_exact(num[r], den[r]) if certified[r] else np.inf
+            open_rows = np.flatnonzero(~certified | np.any(np.isnan(h2), axis=1))
+            uncertified = np.zeros(count, dtype=bool)
+            if self.fallback == "reject":
+                certified[open_rows] = False
+                uncertified[open_rows] = True
+                h2[open_rows] = np.inf
+            else:  # nearly undamped modes: decide stability, and solve, exactly
+                for r in open_rows:
+                    certified[r] = is_hurwitz(den[r])
+                    h2[r] = h2_squared_exact(num[r], den[r]) if certified[r] else np.inf
+                    if not certified[r]:
+                        rel[r] = np.nan
             h2[certified & np.any(h2 <= 0, axis=1)] = np.nan  # -> state-space route
             indices = self.road.h2_scale * np.sqrt(h2)
+            # J = sqrt(h2): half the relative error of h2
+            ill = certified & np.any(0.5 * rel[:, :2] > ILL_CONDITIONED_RTOL, axis=1)
         out = {"J1": indices[:, 0], "J3": indices[:, 1]}
         if self.has_gap:
             out["Jm"] = np.where(certified, self._jm(polys["gap"], den), np.inf)
             if self.with_jm_h2:
                 out["Jm_H2"] = indices[:, 2]
+        out["uncertified"] = uncertified
+        out["ill_conditioned"] = ill
         return out
 
     def _jm(self, num: np.ndarray, den: np.ndarray) -> np.ndarray:
