@@ -16,7 +16,16 @@ import scipy.linalg
 
 from .model import Design, LumpedModel
 
-__all__ = ["StateSpace", "state_space", "decompose_admittance"]
+__all__ = ["StateSpace", "state_space", "decompose_admittance", "EIGENVALUE_TOL", "GRAMIAN_RTOL"]
+
+#: Absolute eigenvalue accuracy assumed by :meth:`StateSpace.stability`, as a
+#: multiple of eps times the 1-norm of the balanced A [rad/s per (eps ||A||)].
+EIGENVALUE_TOL = 100.0
+#: Largest relative disagreement between the controllability and the
+#: observability Gramian evaluations of an H2 norm (and between the two
+#: solves of a frequency response) that :meth:`StateSpace.h2_squared_checked`
+#: still accepts as reliable.
+GRAMIAN_RTOL = 2e-8
 
 
 def decompose_admittance(p: np.ndarray, q: np.ndarray):
@@ -106,6 +115,140 @@ class StateSpace:
         """
         poles = self.poles()
         return bool(np.all(poles.real < -rtol * np.abs(poles)))
+
+    def _balanced(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """A, B, C after a diagonal similarity that balances A."""
+        A, (scaling, _) = scipy.linalg.matrix_balance(self.A, permute=False, separate=True)
+        return A, self.B / scaling[:, None], self.C * scaling[None, :]
+
+    def stability(self) -> str:
+        """Three-way verdict from the eigenvalues: stable, unstable or undecided.
+
+        Eigenvalues of the balanced A carry absolute errors of roughly
+        eps ||A||; a pole whose real part is within
+        ``EIGENVALUE_TOL * eps * ||A||_1`` of the imaginary axis cannot be
+        placed by this route (e.g. the slow mode of a strut damper of
+        1e12 N s/m), so the verdict is then ``"undecided"`` rather than
+        ``"unstable"``.
+
+        Returns
+        -------
+        str
+            ``"stable"`` (every pole p has Re p < -max(tol, 1e-12 |p|)),
+            ``"unstable"`` (some pole has Re p > tol) or ``"undecided"``.
+        """
+        A = self._balanced()[0]
+        poles = np.linalg.eigvals(A)
+        tol = EIGENVALUE_TOL * np.finfo(float).eps * np.linalg.norm(A, 1)
+        if np.any(poles.real > tol):
+            return "unstable"
+        if np.all(poles.real < -np.maximum(tol, 1e-12 * np.abs(poles))):
+            return "stable"
+        return "undecided"
+
+    def h2_squared_checked(self) -> tuple[dict[str, float], bool, str]:
+        """Squared H2 norms with a verdict on whether this route can vouch for them.
+
+        The norms come from the controllability Gramian (A P + P A^T + B B^T
+        = 0, ||C_i||^2 = C_i P C_i^T) and are checked against the
+        observability Gramian of the outputs weighted by the inverse of
+        their norms (A^T Q + Q A + sum_i C_i^T C_i / ||C_i||^2 = 0, for which
+        B^T Q B = p exactly), both by Bartels-Stewart after balancing. Where
+        the float64 solves lose the digits (poles spread over many decades,
+        a nearly undamped mode) the two disagree, or a norm comes out
+        negative.
+
+        Returns
+        -------
+        values : dict of str to float
+            Squared H2 norm of each output (controllability Gramian);
+            ``inf`` if the design is clearly unstable.
+        reliable : bool
+            False if the stability verdict is ``"undecided"``, a value is
+            not finite and positive, or the two Gramians disagree by more
+            than :data:`GRAMIAN_RTOL` (relative).
+        reason : str
+            Why not reliable (empty if reliable).
+        """
+        verdict = self.stability()
+        if verdict == "unstable":
+            return {name: float("inf") for name in self.outputs}, True, ""
+        A, B, C = self._balanced()
+        with np.errstate(all="ignore"):
+            P = scipy.linalg.solve_continuous_lyapunov(A, -B @ B.T)
+            values = np.einsum("ij,jk,ik->i", C, P, C)
+        out = {name: float(v) for name, v in zip(self.outputs, values)}
+        if verdict == "undecided":
+            return out, False, "a pole lies within eigenvalue rounding of the imaginary axis"
+        if not (np.all(np.isfinite(values)) and np.all(values > 0)):
+            return out, False, "the Lyapunov solve gave a norm that is not positive"
+        with np.errstate(all="ignore"):
+            weighted = (C / np.sqrt(values)[:, None]).T
+            Q = scipy.linalg.solve_continuous_lyapunov(A.T, -weighted @ weighted.T)
+            dual = float(B[:, 0] @ Q @ B[:, 0])
+        spread = abs(dual - len(values)) / len(values)
+        if not spread <= GRAMIAN_RTOL:
+            return out, False, f"its two Gramians disagree by {spread:.2g} (relative)"
+        return out, True, ""
+
+    def frequency_response_checked(self, omega: np.ndarray, check_every: int = 8) -> tuple[np.ndarray, bool, str]:
+        """G(j omega) as :meth:`frequency_response`, by a second method, with a verdict.
+
+        The balanced A is reduced once to upper Hessenberg form H = Q^T A Q
+        (:func:`scipy.linalg.hessenberg`); (j w I - H) y = Q^T B is then
+        solved for all frequencies at once by Gaussian elimination with
+        partial pivoting (vectorised over the frequencies, O(n^2) each), and
+        G = C Q y. At every ``check_every``-th frequency the dense complex
+        solve of (j w I - A) x = B checks it; a relative disagreement (2-norm
+        over those frequencies, per output) above :data:`GRAMIAN_RTOL`
+        marks the response unreliable.
+
+        Returns
+        -------
+        response : ndarray, shape (p, len(omega))
+        reliable : bool
+        reason : str
+        """
+        omega = np.atleast_1d(np.asarray(omega, dtype=float))
+        A, B, C = self._balanced()
+        n = A.shape[0]
+        H, Q = scipy.linalg.hessenberg(A, calc_q=True)
+        jw = 1j * omega[:, None]
+        with np.errstate(all="ignore"):
+            rhs_all = np.broadcast_to((Q.T @ B[:, 0]).astype(complex), (len(omega), n))
+            cur = -H[0].astype(complex) + np.zeros((len(omega), 1))
+            cur[:, 0] += jw[:, 0]
+            cur_rhs = rhs_all[:, 0].copy()
+            rows, rows_rhs = [], []
+            for k in range(n - 1):
+                nxt = -H[k + 1].astype(complex) + np.zeros((len(omega), 1))
+                nxt[:, k + 1] += jw[:, 0]
+                nxt_rhs = rhs_all[:, k + 1].copy()
+                swap = (np.abs(nxt[:, k]) > np.abs(cur[:, k]))[:, None]
+                pivot, other = np.where(swap, nxt, cur), np.where(swap, cur, nxt)
+                pivot_rhs = np.where(swap[:, 0], nxt_rhs, cur_rhs)
+                other_rhs = np.where(swap[:, 0], cur_rhs, nxt_rhs)
+                factor = other[:, k] / pivot[:, k]
+                cur = other - factor[:, None] * pivot
+                cur_rhs = other_rhs - factor * pivot_rhs
+                rows.append(pivot)
+                rows_rhs.append(pivot_rhs)
+            rows.append(cur)
+            rows_rhs.append(cur_rhs)
+            y = np.zeros((len(omega), n), dtype=complex)
+            for k in reversed(range(n)):
+                y[:, k] = (rows_rhs[k] - np.sum(rows[k][:, k + 1 :] * y[:, k + 1 :], axis=1)) / rows[k][:, k]
+            response = (y @ (C @ Q).T).T
+            sub = omega[::check_every]
+            lhs = 1j * sub[:, None, None] * np.eye(n) - A
+            x = np.linalg.solve(lhs, np.broadcast_to(B.astype(complex), (len(sub), n, 1)))[..., 0]
+            dense = (x @ C.T).T
+            ref = response[:, ::check_every]
+            size = np.maximum(np.linalg.norm(ref, axis=1), np.linalg.norm(dense, axis=1))
+            spread = np.linalg.norm(ref - dense, axis=1) / np.where(size > 0, size, 1.0)
+        if not np.all(np.isfinite(spread)) or np.any(spread > GRAMIAN_RTOL):
+            return response, False, f"its two frequency-response solves disagree by {np.nanmax(spread):.2g} (relative)"
+        return response, True, ""
 
     def frequency_response(self, omega: np.ndarray) -> np.ndarray:
         """G(j omega) for every output, shape (p, len(omega)).

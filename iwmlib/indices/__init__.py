@@ -10,9 +10,18 @@ Layers, lowest first (each imports only those before it):
 """
 
 from .batch import BatchEvaluator, BatchIndices
-from .definitions import JM_DOMEGA, JM_OMEGA_MAX, JM_OMEGA_MIN, Indices, jm_from_response, jm_grid, jm_step
+from .definitions import (
+    JM_DOMEGA,
+    JM_OMEGA_MAX,
+    JM_OMEGA_MIN,
+    Indices,
+    StateSpaceAccuracyWarning,
+    jm_from_response,
+    jm_grid,
+    jm_step,
+)
 from .evaluate import default_indices, evaluate
-from .statespace import state_space_indices
+from .statespace import StateSpaceReport, state_space_indices, state_space_report
 
 __all__ = [
     "BatchEvaluator",
@@ -26,5 +35,8 @@ __all__ = [
     "jm_from_response",
     "jm_grid",
     "jm_step",
+    "StateSpaceAccuracyWarning",
+    "StateSpaceReport",
     "state_space_indices",
+    "state_space_report",
 ]

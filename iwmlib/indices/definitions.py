@@ -38,7 +38,20 @@ __all__ = [
     "jm_grid",
     "jm_step",
     "jm_from_response",
+    "StateSpaceAccuracyWarning",
 ]
+
+
+class StateSpaceAccuracyWarning(RuntimeWarning):
+    """The state-space route cannot vouch for its numbers on this design.
+
+    Issued by :func:`iwmlib.indices.state_space_indices` and by
+    :func:`iwmlib.indices.evaluate` with ``method="state-space"`` (which then
+    returns the exact polynomial-route value instead). A cross-check against
+    the state-space route should defer to the polynomial route when it sees
+    this warning (or ``StateSpaceReport.reliable`` is False).
+    """
+
 
 #: Band and step of the Jm sum (paper Eq. 6) [rad/s].
 JM_OMEGA_MIN = 0.0

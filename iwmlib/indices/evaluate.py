@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from ..model import Design, LumpedModel, iwm_model
 from ..road import Road
 from .batch import BatchEvaluator
-from .definitions import Indices
-from .statespace import state_space_indices
+from .definitions import Indices, StateSpaceAccuracyWarning
+from .statespace import state_space_report
 
 __all__ = ["evaluate", "default_indices"]
 
@@ -39,7 +41,12 @@ def evaluate(
         :mod:`iwmlib.indices.batch`, H2 norms in closed form, the most accurate.
         ``"state-space"``: Lyapunov equation for the H2 norms and a dense
         frequency response for Jm; an independent second method, less
-        accurate on stiff designs (see :meth:`StateSpace.h2_squared`).
+        accurate on stiff designs. It checks itself
+        (:func:`iwmlib.indices.statespace.state_space_report`); where it
+        cannot vouch for its numbers, this warns with
+        :class:`StateSpaceAccuracyWarning` and returns the polynomial
+        route's (exact) value instead, so a cross-check then agrees by
+        construction.
 
     Returns
     -------
@@ -55,10 +62,20 @@ def evaluate(
         raise ValueError(
             f"evaluate takes one design, but the {batch[0]} has arrays of values; use iwmlib.indices.batch"
         )
-    if method == "state-space":
-        return state_space_indices(design, model, road, jm_omega)
-    if method != "polynomial":
+    if method not in ("polynomial", "state-space"):
         raise ValueError(f"unknown method {method!r}; use 'polynomial' or 'state-space'")
+    if method == "state-space":
+        report = state_space_report(design, model, road, jm_omega)
+        if report.reliable:
+            if np.isinf(report.indices.J1):
+                warnings.warn("design is not asymptotically stable: indices are infinite", RuntimeWarning, stacklevel=2)
+            return report.indices
+        warnings.warn(
+            f"the state-space route cannot vouch for this design ({report.reason}); "
+            "returning the exact value of the polynomial route instead",
+            StateSpaceAccuracyWarning,
+            stacklevel=2,
+        )
     layouts = {slot: design[slot].tree for slot in model.slots}
     values = {slot: design[slot].values for slot in model.slots}
     res = BatchEvaluator(model, layouts, road, base=design, jm_omega=jm_omega, with_jm_h2=True)(values)
