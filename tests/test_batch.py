@@ -176,3 +176,30 @@ def test_routh_test():
     assert not routh_stable(np.array([[1.0, 0.0, 1.0]]))[0]
     roots = np.array([-1e-3 + 600j, -1e-3 - 600j, -5.0, -2e3])
     assert routh_stable(np.poly(roots).real[::-1][None, :])[0]
+
+
+def test_reject_fallback_matches_exact_where_certified():
+    """fallback="reject" (the search loop's mode) gives the same numbers as
+    the default wherever the float route certifies a design, and inf, marked
+    uncertified, where the default needs the exact fallback."""
+    rng = np.random.default_rng(3)
+    layouts = {"strut": "III-7", "stator_bush": "III-5", "rotor_bush": "III-5"}
+    ev = BatchEvaluator(layouts=layouts)
+    fast = BatchEvaluator(layouts=layouts, fallback="reject")
+    u = np.round(rng.uniform(0, 1, (200, len(ev.parameter_names))))  # corners
+    cols = []
+    for i, name in enumerate(ev.parameter_names):
+        lo, hi = OPTIMISER_BOUNDS[name[-1]]
+        cols.append(10 ** (lo + u[:, i] * (hi - lo)))
+    X = np.column_stack(cols)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        exact = ev(X)
+        res = fast(X)
+    assert exact.uncertified is None and res.uncertified is not None
+    ok = ~res.uncertified
+    for name in ("J1", "J3", "Jm"):
+        np.testing.assert_array_equal(getattr(res, name)[ok], getattr(exact, name)[ok])
+        assert np.all(np.isinf(getattr(res, name)[res.uncertified]))
+    with pytest.raises(ValueError, match="unknown fallback"):
+        BatchEvaluator(layouts=layouts, fallback="maybe")

@@ -12,18 +12,27 @@ state-space/Lyapunov path of :mod:`iwmlib.indices`:
    "spectral split" N(s)N(-s) = D(s)X(-s) + D(-s)X(s) (the method behind
    the classical integral tables of James, Nichols & Phillips 1947), one
    batched n x n solve per design after scaling s to the design's natural
-   frequency.
+   frequency; every scaling is a power of two, so the float system is
+   exactly that of the coefficients, and the refinement's residuals are
+   formed in long double. An adjoint of the solve bounds the effect of the
+   coefficients' own rounding: a design where it exceeds
+   ILL_CONDITIONED_RTOL is flagged (``BatchIndices.ill_conditioned``).
 3. Jm: the paper's 1571-point sum of |N/D|^2, with the real and imaginary
-   parts of N(j w) and D(j w) evaluated for the whole batch by one matrix
-   product with a fixed Vandermonde matrix in x = (w / w_max)^2.
+   parts of N(j w) and D(j w) evaluated for a block of designs by one
+   matrix product with a fixed Vandermonde matrix in x = (w / w_max)^2.
 4. Stability: a vectorised Routh test of D. A design it cannot certify in
    floating point (a very lightly damped mode, whose H2 system is then
    nearly singular too) is decided by an exact Routh test, and its H2
    norms computed by an exact solve, both in rational arithmetic on the
-   same coefficients (milliseconds each; rare). A design that is not
-   asymptotically stable gets ``inf`` with a warning. Only a certified
-   design whose result is still not finite is recomputed by the
-   state-space route, as a last resort.
+   same coefficients (milliseconds each; rare), or, with
+   ``fallback="reject"`` (for search loops), set to ``inf`` and marked
+   ``uncertified``. A design that is not asymptotically stable gets
+   ``inf`` with a warning. Only a certified design whose result is still
+   not finite is recomputed by the state-space route, as a last resort.
+
+The networks enter through one matrix product too: D and every N are
+trilinear in the three slots' admittance coefficients, so a fixed matrix
+maps the outer product of those coefficients to all output coefficients.
 """
 
 from __future__ import annotations
@@ -395,7 +404,7 @@ class BatchEvaluator:
 
     #: Designs evaluated together; bounds the memory of the Jm sum and keeps
     #: the work arrays in cache.
-    chunk_size = 1024
+    chunk_size = 256
 
     # ------------------------------------------------------------------
     def _values_by_slot(self, values) -> tuple[dict[str, dict[str, np.ndarray]], int]:
