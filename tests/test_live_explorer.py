@@ -108,10 +108,36 @@ def relative(js: str, py: float) -> float:
     return abs(float(js) - py) / abs(py)
 
 
+def sequential_polynomials(ev: BatchEvaluator, values) -> dict[str, np.ndarray]:
+    """D and N in the browser's float arithmetic: sum over subsets of a_S times
+    the slots' P or Q, multiplied one after the other (evaluate.js
+    polynomials()). iwmlib forms the same sums by one matrix product, which
+    rounds differently in the last bits."""
+    from iwmlib import polynomials as poly
+
+    by_slot, count = ev._values_by_slot(values)
+    PQ = ev._network_polys(by_slot, count)
+    out = {}
+    for name in ("den", "acceleration", "tyre_force", "gap"):
+        total = None
+        for subset, coeff in zip(ev._polys["subsets"], ev._polys[name]):
+            term = coeff[None, :]
+            for slot in ev._polys["slots"]:
+                P, Q = PQ[slot]
+                term = poly.mul(term, P if slot in subset else Q)
+            total = term if total is None else poly.add(total, term)
+        out[name] = total
+    den = out["den"]
+    while den.shape[-1] > 1 and not den[:, -1].any():
+        den = den[:, :-1]
+    out["den"] = den
+    return out
+
+
 def exact_h2_indices(design: iwm.Design) -> dict[str, float]:
-    """J1, J3, Jm_H2 from an exact rational solve of iwmlib's float polynomials."""
+    """J1, J3, Jm_H2 from an exact rational solve of the browser's float polynomials."""
     ev = BatchEvaluator(layouts={slot: design[slot].tree for slot in SLOTS}, with_jm_h2=True)
-    polys = ev.polynomials({slot: design[slot].values for slot in SLOTS})
+    polys = sequential_polynomials(ev, {slot: design[slot].values for slot in SLOTS})
     den = polys["den"][0]
     n = len(den) - 1
     h2 = h2_squared_exact([polys[name][0, :n] for name in ("acceleration", "tyre_force", "gap")], den)
@@ -365,9 +391,15 @@ def test_slider_moves_redraw_the_indices_and_plots(site, page):
     got = read_indices(page)
     shown = design_of_link(page)
     assert shown.strut.values["c"] == pytest.approx(10 ** positions[-1], rel=1e-12)
-    want = iwm.evaluate(shown).as_dict()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # iwmlib flags this design ill-conditioned
+        want = iwm.evaluate(shown).as_dict()
+    # the H2 norms of this design depend on the last bits of the coefficients, which
+    # iwmlib rounds differently (one matrix product): hold the page to the exact H2
+    # norms of its own coefficients instead, and Jm to iwmlib
+    exact = exact_h2_indices(shown)
     for key in INDEX_NAMES:
-        assert relative(got[key], want[key]) <= RTOL
+        assert relative(got[key], exact.get(key, want[key])) <= (1e-12 if key in exact else RTOL), key
     REPORT["slider_ms"] = {"median": statistics.median(times[1:]), "max": max(times[1:]), "routes": sorted(routes)}
     print(
         f"\n[live explorer] slider to redrawn indices and plots (III-5 x3): "

@@ -57,7 +57,7 @@ __all__ = ["BatchIndices", "BatchEvaluator", "FALLBACKS", "ILL_CONDITIONED_RTOL"
 
 #: Values of :class:`BatchEvaluator`'s ``fallback`` option.
 FALLBACKS = ("exact", "reject")
-#: Relative error bound of J1 or J3 above which a design is reported as
+#: Relative error bound of J1, J3 or Jm_H2 above which a design is reported as
 #: ill-conditioned (:attr:`BatchIndices.ill_conditioned`).
 ILL_CONDITIONED_RTOL = 1e-9
 #: Bound on the rounding of a computed polynomial coefficient, relative to
@@ -84,7 +84,7 @@ class BatchIndices:
         With ``fallback="reject"``: the designs set to ``inf`` because the
         float route could not certify them (not necessarily unstable).
     ill_conditioned : ndarray of bool
-        Designs whose J1 or J3 may be off by more than
+        Designs whose J1, J3 or (if computed) Jm_H2 may be off by more than
         :data:`ILL_CONDITIONED_RTOL` (relative) because the rounding of
         their polynomial coefficients decides it (a mode damped at a ratio
         of ~1e-12: the H2 norm of the float coefficients is computed
@@ -567,7 +567,7 @@ class BatchEvaluator:
         if ill.any():
             warnings.warn(
                 f"{int(ill.sum())} design(s) with a mode so lightly damped that the rounding of their polynomial "
-                f"coefficients may change J1 or J3 by more than {ILL_CONDITIONED_RTOL:g} (relative): see "
+                f"coefficients may change J1, J3 or Jm_H2 by more than {ILL_CONDITIONED_RTOL:g} (relative): see "
                 "BatchIndices.ill_conditioned",
                 RuntimeWarning,
                 stacklevel=2,
@@ -618,7 +618,7 @@ class BatchEvaluator:
             h2[certified & np.any(h2 <= 0, axis=1)] = np.nan  # -> state-space route
             indices = self.road.h2_scale * np.sqrt(h2)
             # J = sqrt(h2): half the relative error of h2
-            ill = certified & np.any(0.5 * rel[:, :2] > ILL_CONDITIONED_RTOL, axis=1)
+            ill = certified & np.any(0.5 * rel > ILL_CONDITIONED_RTOL, axis=1)
         out = {"J1": indices[:, 0], "J3": indices[:, 1]}
         if self.has_gap:
             out["Jm"] = np.where(certified, self._jm(polys["gap"], den), np.inf)
