@@ -80,7 +80,9 @@ def test_later_studies_start_from_earlier_optima(quick):
         strut = best(records["strut"], objective=objective)
         relaxed = [r for r in records["relaxation"] if r["objective"] == objective]
         assert [r["relaxation"] for r in relaxed] == list(QUICK.relaxations)
-        assert all(r[objective] <= strut[objective] for r in relaxed)
+        # relaxation 0 restarts from the strut optimum through log10 space (its values may move by one
+        # unit in the last place), so "no worse" holds up to rounding
+        assert all(r[objective] <= strut[objective] * (1 + 1e-12) for r in relaxed)
         assert {r["strut"]["layout"] for r in relaxed} == {strut["strut"]["layout"]}
 
 
