@@ -12,18 +12,27 @@ state-space/Lyapunov path of :mod:`iwmlib.indices`:
    "spectral split" N(s)N(-s) = D(s)X(-s) + D(-s)X(s) (the method behind
    the classical integral tables of James, Nichols & Phillips 1947), one
    batched n x n solve per design after scaling s to the design's natural
-   frequency.
+   frequency; every scaling is a power of two, so the float system is
+   exactly that of the coefficients, and the refinement's residuals are
+   formed in long double. An adjoint of the solve bounds the effect of the
+   coefficients' own rounding: a design where it exceeds
+   ILL_CONDITIONED_RTOL is flagged (``BatchIndices.ill_conditioned``).
 3. Jm: the paper's 1571-point sum of |N/D|^2, with the real and imaginary
-   parts of N(j w) and D(j w) evaluated for the whole batch by one matrix
-   product with a fixed Vandermonde matrix in x = (w / w_max)^2.
+   parts of N(j w) and D(j w) evaluated for a block of designs by one
+   matrix product with a fixed Vandermonde matrix in x = (w / w_max)^2.
 4. Stability: a vectorised Routh test of D. A design it cannot certify in
    floating point (a very lightly damped mode, whose H2 system is then
    nearly singular too) is decided by an exact Routh test, and its H2
    norms computed by an exact solve, both in rational arithmetic on the
-   same coefficients (milliseconds each; rare). A design that is not
-   asymptotically stable gets ``inf`` with a warning. Only a certified
-   design whose result is still not finite is recomputed by the
-   state-space route, as a last resort.
+   same coefficients (milliseconds each; rare), or, with
+   ``fallback="reject"`` (for search loops), set to ``inf`` and marked
+   ``uncertified``. A design that is not asymptotically stable gets
+   ``inf`` with a warning. Only a certified design whose result is still
+   not finite is recomputed by the state-space route, as a last resort.
+
+The networks enter through one matrix product too: D and every N are
+trilinear in the three slots' admittance coefficients, so a fixed matrix
+maps the outer product of those coefficients to all output coefficients.
 """
 
 from __future__ import annotations
@@ -44,7 +53,17 @@ from .definitions import jm_grid, jm_step
 from .rational import h2_squared_exact, is_hurwitz, multilinear_transfer_polynomials
 from .statespace import state_space_indices
 
-__all__ = ["BatchIndices", "BatchEvaluator", "h2_squared", "routh_stable"]
+__all__ = ["BatchIndices", "BatchEvaluator", "FALLBACKS", "ILL_CONDITIONED_RTOL", "h2_squared", "routh_stable"]
+
+#: Values of :class:`BatchEvaluator`'s ``fallback`` option.
+FALLBACKS = ("exact", "reject")
+#: Relative error bound of J1, J3 or Jm_H2 above which a design is reported as
+#: ill-conditioned (:attr:`BatchIndices.ill_conditioned`).
+ILL_CONDITIONED_RTOL = 1e-9
+#: Bound on the rounding of a computed polynomial coefficient, relative to
+#: the sum of the magnitudes of its terms (a few units in the last place:
+#: the network coefficients, the vehicle coefficients and their sum).
+COEFFICIENT_ROUNDING = 4.0 * np.finfo(float).eps
 
 
 @dataclass(frozen=True)
@@ -61,12 +80,24 @@ class BatchIndices:
         Gap deformation, Eq. 6 [m]; None for a model without a motor.
     Jm_H2 : ndarray or None
         Full-band gap deformation, Eq. A9 [m], if requested.
+    uncertified : ndarray of bool or None
+        With ``fallback="reject"``: the designs set to ``inf`` because the
+        float route could not certify them (not necessarily unstable).
+    ill_conditioned : ndarray of bool
+        Designs whose J1, J3 or (if computed) Jm_H2 may be off by more than
+        :data:`ILL_CONDITIONED_RTOL` (relative) because the rounding of
+        their polynomial coefficients decides it (a mode damped at a ratio
+        of ~1e-12: the H2 norm of the float coefficients is computed
+        exactly, but those differ from the exact coefficients in the last
+        bit); a ``RuntimeWarning`` says how many.
     """
 
     J1: np.ndarray
     J3: np.ndarray
     Jm: np.ndarray | None
     Jm_H2: np.ndarray | None = None
+    uncertified: np.ndarray | None = None
+    ill_conditioned: np.ndarray | None = None
 
 
 def routh_stable(den: np.ndarray) -> np.ndarray:
@@ -103,7 +134,9 @@ def routh_stable(den: np.ndarray) -> np.ndarray:
     return ok & np.all(np.isfinite(r0), axis=-1)
 
 
-def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
+def h2_squared(
+    num: np.ndarray, den: np.ndarray, num_error: np.ndarray | None = None, den_error: np.ndarray | None = None
+) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
     """Squared H2 norms (1/2pi) int |num/den|^2 dw for a batch, several outputs.
 
     Parameters
@@ -112,25 +145,48 @@ def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
         Ascending numerator coefficients of p outputs, m <= n (strictly proper).
     den : ndarray, shape (N, n+1)
         Ascending denominator coefficients (Hurwitz).
+    num_error, den_error : ndarray, optional
+        Bounds on the absolute errors of the coefficients (shapes as
+        ``num`` and ``den``), e.g. their rounding. If given, a first-order
+        bound on the relative error of each result that they cause is
+        returned too.
 
     Returns
     -------
-    ndarray, shape (N, p)
+    h2 : ndarray, shape (N, p)
         NaN where the refined float solve has not converged to ~1e-11
         (an ill-conditioned system: a nearly undamped mode); the caller
         then uses :func:`iwmlib.indices.rational.h2_squared_exact`.
+    relative_error : ndarray, shape (N, p)
+        Only with ``num_error`` and ``den_error``: sum over the
+        coefficients of |d h2 / d coefficient| times its error bound,
+        divided by h2 (an adjoint of the solve; the solve itself is
+        accurate to ~1e-15). A design with a very lightly damped mode has
+        an H2 norm that the last bits of its coefficients decide: this is
+        how it is recognised.
+
+    Notes
+    -----
+    Every scaling is a power of two: the frequency scale w0 (s = w0 sigma,
+    w0 the geometric mean of the pole magnitudes rounded to a power of
+    two), the normalisation of the coefficients and the row and column
+    equilibration. The float system is therefore exactly the system of the
+    given coefficients, its right-hand side (products of coefficients) is
+    formed in ``numpy.longdouble`` and the residuals of the refinement too,
+    so the refined solve converges to the exact H2 norm of the coefficients
+    (to ~1e-15 relative on the optimiser's bound corners; the browser
+    port's double-double arithmetic does the same).
     """
     N, n1 = den.shape
     n = n1 - 1
-    # scale s = w0 * sigma with w0 the geometric mean of the pole magnitudes
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         w0 = np.abs(den[:, 0] / den[:, -1]) ** (1.0 / n)
-    w0 = np.where(np.isfinite(w0) & (w0 > 0), w0, 1.0)
-    a = poly.scale(den, w0)
-    bnum = poly.scale(num, w0[:, None])
-    norm = np.abs(a).max(axis=-1)
+    w0 = _power_of_two(np.where(np.isfinite(w0) & (w0 > 0), w0, 1.0))
+    powers = w0[:, None] ** np.arange(n1)  # exact: powers of two
+    a = den * powers
+    norm = _power_of_two(np.abs(a).max(axis=-1))
     a = a / norm[:, None]
-    bnum = bnum / norm[:, None, None]
+    bnum = num * (powers[:, None, : num.shape[-1]] / norm[:, None, None])
     # matrix: row m (power s^{2m}), column j: 2 (-1)^j a_{2m-j}
     m_idx = np.arange(n)[:, None]
     j_idx = np.arange(n)[None, :]
@@ -138,22 +194,65 @@ def h2_squared(num: np.ndarray, den: np.ndarray) -> np.ndarray:
     valid = (k >= 0) & (k <= n)
     sign = 2.0 * (-1.0) ** j_idx
     mat = np.where(valid, sign * a[:, np.clip(k, 0, n)], 0.0)
-    # rhs: coefficients s^{2m} of B(s) B(-s)
-    bb = poly.mul(bnum, poly.mirror(bnum))[..., ::2]  # (N, p, <= n)
-    rhs = np.zeros((N, n, bnum.shape[1]))
-    rhs[:, : bb.shape[-1], :] = np.swapaxes(bb, 1, 2)[:, :n, :]
+    # rhs: coefficients s^{2m} of B(s) B(-s), in long double
+    bb = _even_square(bnum)  # (N, p, <= n)
+    rhs = np.zeros((N, n, bnum.shape[1]), dtype=np.longdouble)
+    rhs[:, : min(n, bb.shape[-1]), :] = np.swapaxes(bb, 1, 2)[:, :n, :]
     # equilibrate rows, then columns (the unknowns), by powers of two (exact)
     row = _power_of_two(np.abs(mat).max(axis=2, keepdims=True))
     mat = mat / row
     rhs = rhs / row
     col = _power_of_two(np.abs(mat).max(axis=1, keepdims=True))
     mat = mat / col
-    y, change = _refined_solve(mat, rhs)
-    x = y / np.swapaxes(col, 1, 2)
-    result = x[:, n - 1, :] / a[:, n, None] * w0[:, None]
-    converged = np.all(change[:, n - 1, :] <= 1e-11 * np.abs(y[:, n - 1, :]), axis=1)
+    y, change, inv = _refined_solve(mat, rhs)
+    last = y[:, n - 1, :]
+    result = last / col[:, 0, n - 1, None] / a[:, n, None] * w0[:, None]
+    converged = np.all(change[:, n - 1, :] <= 1e-11 * np.abs(last), axis=1)
     result[~converged] = np.nan
-    return result
+    if num_error is None or den_error is None:
+        return result
+    # first-order error propagation through mat y = rhs by the adjoint
+    # lam = e_{n-1}^T mat^-1: |dy_{n-1}| <= |lam| (|dmat| |y| + |drhs|)
+    ea = den_error * powers / norm[:, None]
+    emat = np.where(valid, 2.0 * ea[:, np.clip(k, 0, n)], 0.0) / row / col
+    eb = num_error * (powers[:, None, : num.shape[-1]] / norm[:, None, None])
+    m = bnum.shape[-1]
+    full = np.zeros(bnum.shape[:-1] + (2 * m - 1,))
+    for i in range(m):
+        full[..., i : i + m] += 2.0 * np.abs(bnum[..., i, None]) * eb
+    erhs = np.zeros((N, n, bnum.shape[1]))
+    even = full[..., ::2]
+    erhs[:, : min(n, even.shape[-1]), :] = np.swapaxes(even, 1, 2)[:, :n, :]
+    erhs = erhs / row
+    lam = np.abs(inv[:, n - 1, :])  # (N, n)
+    with np.errstate(all="ignore"):
+        dy = np.einsum("nm,nmp->np", lam, emat @ np.abs(y) + erhs)
+        rel = dy / np.abs(last) + (ea[:, n] / np.abs(a[:, n]))[:, None]
+    return result, rel
+
+
+def _even_square(b: np.ndarray) -> np.ndarray:
+    """Coefficients of s^0, s^2, s^4, ... of b(s) b(-s), in ``numpy.longdouble``.
+
+    Parameters
+    ----------
+    b : ndarray, shape (..., m)
+        Ascending coefficients.
+
+    Returns
+    -------
+    ndarray of longdouble, shape (..., m)
+        Entry i multiplies s^(2 i). Formed in long double (64-bit mantissa
+        on x86, plain float64 elsewhere), so each coefficient carries far
+        less rounding than the float64 solve that uses it.
+    """
+    bl = np.asarray(b).astype(np.longdouble)
+    m = bl.shape[-1]
+    mirrored = bl * (-1.0) ** np.arange(m)
+    full = np.zeros(bl.shape[:-1] + (2 * m - 1,), dtype=np.longdouble)
+    for i in range(m):
+        full[..., i : i + m] += bl[..., i, None] * mirrored
+    return full[..., ::2]
 
 
 def _power_of_two(x: np.ndarray) -> np.ndarray:
@@ -162,15 +261,22 @@ def _power_of_two(x: np.ndarray) -> np.ndarray:
         return np.where(x > 0, np.exp2(np.round(np.log2(np.where(x > 0, x, 1.0)))), 1.0)
 
 
-def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> tuple[np.ndarray, np.ndarray]:
-    """Batched LU solve with iterative refinement, and its last correction.
+def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Batched solve with iterative refinement, and its last correction.
 
     The Hurwitz-type systems of stiff designs are ill-conditioned; without
     refinement J1 loses up to ~1e-4 relative in the corners of the design
-    space, with two steps it is within ~1e-13 of exact rational arithmetic
-    (tests/test_exact_truth.py). The residual rhs - mat @ x is formed in
-    ``numpy.longdouble`` (80-bit on x86, plain float64 elsewhere), which
-    keeps the refinement converging for condition numbers close to 1/eps.
+    space. The inverse of each matrix is formed once (one batched LAPACK
+    call) and reused for every correction; the residual rhs - mat @ x is
+    formed in ``numpy.longdouble`` (80-bit on x86, plain float64
+    elsewhere), which keeps the refinement converging for condition
+    numbers close to 1/eps.
+
+    Parameters
+    ----------
+    mat : ndarray, shape (N, n, n)
+    rhs : ndarray, shape (N, n, p)
+        Float64 or long double.
 
     Returns
     -------
@@ -179,28 +285,32 @@ def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> tuple[np
     change : ndarray
         Magnitude of the last correction: small where refinement has
         converged, comparable to x where the system is too ill-conditioned.
+    inv : ndarray
+        The inverses (NaN where a matrix is singular).
     """
-    try:
-        x = np.linalg.solve(mat, rhs)
-    except np.linalg.LinAlgError:  # some system is singular: solve one by one
-        x = np.full(rhs.shape, np.nan)
-        for i in range(len(mat)):
-            try:
-                x[i] = np.linalg.solve(mat[i], rhs[i])
-            except np.linalg.LinAlgError:
-                pass
-    ok = np.all(np.isfinite(x), axis=(1, 2))
-    change_all = np.full(rhs.shape, np.inf)
-    mat, rhs, x_all, x = mat[ok], rhs[ok], x, x[ok]
-    mat_l = mat.astype(np.longdouble)
     rhs_l = rhs.astype(np.longdouble)
-    for _ in range(steps):
-        residual = rhs_l - np.einsum("nij,njk->nik", mat_l, x.astype(np.longdouble))
-        correction = np.linalg.solve(mat, residual.astype(float))
-        x = (x.astype(np.longdouble) + correction).astype(float)
-    change_all[ok] = np.abs(correction)
-    x_all[ok] = x
-    return x_all, change_all
+    with np.errstate(all="ignore"):
+        try:
+            inv = np.linalg.inv(mat)
+        except np.linalg.LinAlgError:  # some system is singular: invert one by one
+            inv = np.full(mat.shape, np.nan)
+            for i in range(len(mat)):
+                try:
+                    inv[i] = np.linalg.inv(mat[i])
+                except np.linalg.LinAlgError:
+                    pass
+        x = inv @ rhs_l.astype(float)
+        mat_l = mat.astype(np.longdouble)
+        change = np.full(x.shape, np.inf)
+        for _ in range(steps):
+            residual = rhs_l - mat_l @ x.astype(np.longdouble)
+            correction = inv @ residual.astype(float)
+            x = x + correction
+            change = np.abs(correction)
+    bad = ~np.all(np.isfinite(x), axis=(1, 2))
+    x[bad] = np.nan
+    change[bad] = np.inf
+    return x, change, inv
 
 
 class BatchEvaluator:
@@ -222,6 +332,20 @@ class BatchEvaluator:
         Frequencies of the Jm sum [rad/s]; the paper's grid by default.
     with_jm_h2 : bool
         Also compute Jm,H2.
+    fallback : {"exact", "reject"}
+        What happens to a design that the float route cannot certify (the
+        float Routh test does not certify it stable, or the refined H2
+        solve does not converge: a nearly undamped mode, about 1 in 400
+        random inerter designs over the optimiser's bounds).
+        ``"exact"`` (default): decided by an exact Routh test and solved
+        exactly in rational arithmetic (milliseconds each). ``"reject"``:
+        its indices are set to ``inf`` without a warning and it is marked
+        in :attr:`BatchIndices.uncertified`, a conservative decision for a
+        search loop (such a design is never reported as feasible; every
+        reported optimum must be re-evaluated with ``"exact"``, e.g. by
+        :func:`iwmlib.indices.evaluate`). This mode also skips the
+        coefficient-rounding check (:attr:`BatchIndices.ill_conditioned`
+        is then all False).
 
     Examples
     --------
@@ -240,7 +364,11 @@ class BatchEvaluator:
         base: Design | None = None,
         jm_omega: np.ndarray | None = None,
         with_jm_h2: bool = False,
+        fallback: str = "exact",
     ) -> None:
+        if fallback not in FALLBACKS:
+            raise ValueError(f"unknown fallback {fallback!r}; use one of {', '.join(FALLBACKS)}")
+        self.fallback = fallback
         self.model = model or iwm_model()
         self.road = road or Road()
         self.base = base or Design()
@@ -272,10 +400,11 @@ class BatchEvaluator:
         self._x = (omega / self._omega_ref) ** 2
         self._sqrt_x = np.sqrt(self._x)[None, :]
         self._vander_cache: dict[int, np.ndarray] = {}
+        self._tensor_cache: dict[tuple[int, ...], tuple[np.ndarray, dict[str, slice]]] = {}
 
     #: Designs evaluated together; bounds the memory of the Jm sum and keeps
     #: the work arrays in cache.
-    chunk_size = 1024
+    chunk_size = 256
 
     # ------------------------------------------------------------------
     def _values_by_slot(self, values) -> tuple[dict[str, dict[str, np.ndarray]], int]:
@@ -328,15 +457,40 @@ class BatchEvaluator:
             PQ[slot] = (np.broadcast_to(P, (count, P.shape[-1])), np.broadcast_to(Q, (count, Q.shape[-1])))
         return PQ
 
-    def _combine(self, name: str, PQ) -> np.ndarray:
-        total = None
-        for subset, coeff in zip(self._polys["subsets"], self._polys[name]):
-            term = coeff[None, :]
-            for slot in self._polys["slots"]:
-                P, Q = PQ[slot]
-                term = poly.mul(term, P if slot in subset else Q)
-            total = term if total is None else poly.add(total, term)
-        return total
+    def _combine_tensor(self, lengths: tuple[int, ...]) -> tuple[np.ndarray, dict[str, slice]]:
+        """The fixed trilinear map from the slots' (Q, P) coefficients to D and N.
+
+        Every output is sum over subsets S of a_S(s) prod_{i in S} P_i(s)
+        prod_{i not in S} Q_i(s), multilinear in the network coefficients.
+        With v_i = [Q_i, P_i] (zero-padded to ``lengths[i]`` each), every
+        output coefficient is a fixed linear function of the outer product
+        v_1 x v_2 x v_3: this returns that matrix (rows: the outer product,
+        flattened; columns: the outputs' coefficients side by side) and the
+        columns of each output.
+        """
+        if lengths in self._tensor_cache:
+            return self._tensor_cache[lengths]
+        slots = self._polys["slots"]
+        names = ["den", "acceleration", "tyre_force"] + (["gap"] if self.has_gap else [])
+        spread = sum(L - 1 for L in lengths)
+        columns, at = {}, 0
+        for name in names:
+            width = max(len(c) for c in self._polys[name]) + spread
+            columns[name] = slice(at, at + width)
+            at += width
+        tensor = np.zeros(tuple(2 * L for L in lengths) + (at,))
+        subsets = {frozenset(s): i for i, s in enumerate(self._polys["subsets"])}
+        for index in np.ndindex(*tensor.shape[:-1]):
+            which = [i // L for i, L in zip(index, lengths)]
+            shift = sum(i % L for i, L in zip(index, lengths))
+            subset = subsets[frozenset(slot for slot, w in zip(slots, which) if w)]
+            for name in names:
+                coeff = self._polys[name][subset]
+                start = columns[name].start + shift
+                tensor[index + (slice(start, start + len(coeff)),)] += coeff
+        out = (tensor.reshape(-1, at), columns)
+        self._tensor_cache[lengths] = out
+        return out
 
     def polynomials(self, values) -> dict[str, np.ndarray]:
         """Ascending coefficients of D(s) and each output's N(s), shape (N, .).
@@ -346,14 +500,35 @@ class BatchEvaluator:
         """
         return self._polynomials(*self._values_by_slot(values))
 
-    def _polynomials(self, by_slot, count: int) -> dict[str, np.ndarray]:
+    def _polynomials(self, by_slot, count: int, errors: bool = False) -> dict[str, np.ndarray]:
+        """D and the N (see :meth:`polynomials`); with ``errors``, also
+        ``name + "_error"``: bounds on the rounding error of every
+        coefficient, COEFFICIENT_ROUNDING times the sum of the magnitudes
+        of the terms that form it."""
         PQ = self._network_polys(by_slot, count)
-        names = ["den", "acceleration", "tyre_force"] + (["gap"] if self.has_gap else [])
-        out = {name: self._combine(name, PQ) for name in names}
-        den = out["den"]
-        while den.shape[-1] > 1 and not den[:, -1].any():  # structural zeros
-            den = den[:, :-1]
-        out["den"] = den
+        vectors = []
+        for slot in self._polys["slots"]:
+            P, Q = PQ[slot]
+            length = max(P.shape[-1], Q.shape[-1])
+            v = np.zeros((count, 2, length))
+            v[:, 0, : Q.shape[-1]] = Q
+            v[:, 1, : P.shape[-1]] = P
+            vectors.append(v.reshape(count, -1))
+        outer = vectors[0]
+        for v in vectors[1:]:
+            outer = (outer[:, :, None] * v[:, None, :]).reshape(count, -1)
+        tensor, columns = self._combine_tensor(tuple(v.shape[-1] // 2 for v in vectors))
+        flat = outer @ tensor
+        out = {name: flat[:, cols] for name, cols in columns.items()}
+        for name in list(out):  # drop structurally zero top coefficients
+            c = out[name]
+            while c.shape[-1] > 1 and not c[:, -1].any():
+                c = c[:, :-1]
+            out[name] = c
+        if errors:
+            bound = COEFFICIENT_ROUNDING * (np.abs(outer) @ np.abs(tensor))
+            for name, cols in columns.items():
+                out[name + "_error"] = bound[:, cols][:, : out[name].shape[-1]]
         return out
 
     def __call__(self, values) -> BatchIndices:
@@ -374,65 +549,127 @@ class BatchEvaluator:
         """
         by_slot, count = self._values_by_slot(values)
         keys = ["J1", "J3"] + (["Jm"] if self.has_gap else []) + (["Jm_H2"] if self.has_gap and self.with_jm_h2 else [])
+        keys += ["uncertified", "ill_conditioned"]
         result = {key: np.empty(count) for key in keys}
         for start in range(0, count, self.chunk_size):
             rows = slice(start, min(count, start + self.chunk_size))
             chunk = {slot: {sym: v[rows] for sym, v in vals.items()} for slot, vals in by_slot.items()}
             for key, arr in self._evaluate_chunk(chunk, rows.stop - rows.start).items():
                 result[key][rows] = arr
+        uncertified = result.pop("uncertified").astype(bool)
+        ill = result.pop("ill_conditioned").astype(bool)
         uncertain = np.zeros(count, dtype=bool)
-        for key in keys:
+        for key in result:
             uncertain |= ~np.isfinite(result[key])
+        uncertain &= ~uncertified
         if uncertain.any():
             self._resolve(np.flatnonzero(uncertain), by_slot, result)
-        return BatchIndices(J1=result["J1"], J3=result["J3"], Jm=result.get("Jm"), Jm_H2=result.get("Jm_H2"))
+        if ill.any():
+            warnings.warn(
+                f"{int(ill.sum())} design(s) with a mode so lightly damped that the rounding of their polynomial "
+                f"coefficients may change J1, J3 or Jm_H2 by more than {ILL_CONDITIONED_RTOL:g} (relative): see "
+                "BatchIndices.ill_conditioned",
+                RuntimeWarning,
+                stacklevel=2,
+            )
+        return BatchIndices(
+            J1=result["J1"],
+            J3=result["J3"],
+            Jm=result.get("Jm"),
+            Jm_H2=result.get("Jm_H2"),
+            uncertified=uncertified if self.fallback == "reject" else None,
+            ill_conditioned=ill,
+        )
 
     def _evaluate_chunk(self, by_slot, count: int) -> dict[str, np.ndarray]:
         """Indices of one chunk; NaN marks a design the fast path leaves open."""
-        polys = self._polynomials(by_slot, count)
+        check = self.fallback == "exact"
+        polys = self._polynomials(by_slot, count, errors=check)
         den = polys["den"]
         n = den.shape[1] - 1
         outputs = ["acceleration", "tyre_force"] + (["gap"] if (self.has_gap and self.with_jm_h2) else [])
         num = np.zeros((count, len(outputs), n))
+        num_error = np.zeros((count, len(outputs), n))
         for i, name in enumerate(outputs):
             if polys[name][:, n:].any():  # cannot happen for passive networks
                 raise ArithmeticError(f"{name} transfer function is not strictly proper")
             c = polys[name][:, :n]
             num[:, i, : c.shape[-1]] = c
+            if check:
+                num_error[:, i, : c.shape[-1]] = polys[name + "_error"][:, :n]
         with np.errstate(all="ignore"):
-            h2 = h2_squared(num, den)
+            if check:
+                h2, rel = h2_squared(num, den, num_error, polys["den_error"])
+            else:
+                h2, rel = h2_squared(num, den), np.zeros((count, len(outputs)))
             certified = routh_stable(den)
-            # nearly undamped modes: decide stability, and solve, exactly
-            for r in np.flatnonzero(~certified | np.any(np.isnan(h2), axis=1)):
-                certified[r] = is_hurwitz(den[r])
-                h2[r] = h2_squared_exact(num[r], den[r]) if certified[r] else np.inf
+            open_rows = np.flatnonzero(~certified | np.any(np.isnan(h2), axis=1))
+            uncertified = np.zeros(count, dtype=bool)
+            if self.fallback == "reject":
+                certified[open_rows] = False
+                uncertified[open_rows] = True
+                h2[open_rows] = np.inf
+            else:  # nearly undamped modes: decide stability, and solve, exactly
+                for r in open_rows:
+                    certified[r] = is_hurwitz(den[r])
+                    h2[r] = h2_squared_exact(num[r], den[r]) if certified[r] else np.inf
+                    if not certified[r]:
+                        rel[r] = np.nan
             h2[certified & np.any(h2 <= 0, axis=1)] = np.nan  # -> state-space route
             indices = self.road.h2_scale * np.sqrt(h2)
+            # J = sqrt(h2): half the relative error of h2
+            ill = certified & np.any(0.5 * rel > ILL_CONDITIONED_RTOL, axis=1)
         out = {"J1": indices[:, 0], "J3": indices[:, 1]}
         if self.has_gap:
             out["Jm"] = np.where(certified, self._jm(polys["gap"], den), np.inf)
             if self.with_jm_h2:
                 out["Jm_H2"] = indices[:, 2]
+        out["uncertified"] = uncertified
+        out["ill_conditioned"] = ill
         return out
 
     def _jm(self, num: np.ndarray, den: np.ndarray) -> np.ndarray:
         """The paper's Eq. 6 sum for every design of the batch [m].
 
         N(j w) and D(j w) are evaluated through their even and odd parts,
-        polynomials in x = (w / w_ref)^2 on [0, 1], by one matrix product
-        each with the fixed Vandermonde matrix of the grid.
+        polynomials in x = (w / w_ref)^2 on [0, 1]: the four coefficient
+        sets of a block of designs are stacked and multiplied at once with
+        the fixed Vandermonde matrix of the grid (one matrix product per
+        block, in blocks that keep the work arrays in cache). Forming
+        |N(j w)|^2 and |D(j w)|^2 as polynomials in x instead would square
+        the condition number of the evaluation near a lightly damped mode
+        (measured: Jm off by up to 3e-5 on random inerter designs, against
+        1e-11 this way).
         """
         parts = []
         for c in (num, den):
             c = poly.scale(c, self._omega_ref)  # s = w_ref * sigma
-            even = c[:, 0::2] * (-1.0) ** np.arange(c[:, 0::2].shape[-1])
-            odd = c[:, 1::2] * (-1.0) ** np.arange(c[:, 1::2].shape[-1])
-            re = even @ self._vandermonde(even.shape[-1])
-            im = (odd @ self._vandermonde(odd.shape[-1])) * self._sqrt_x if odd.shape[-1] else 0.0
-            parts.append(re * re + im * im)
+            for half in (c[:, 0::2], c[:, 1::2]):
+                parts.append(half * (-1.0) ** np.arange(half.shape[-1]))
+        terms = max(p.shape[-1] for p in parts)
+        count = len(num)
+        coeffs = np.zeros((count, 4, terms))
+        for i, p in enumerate(parts):
+            coeffs[:, i, : p.shape[-1]] = p
+        vander = self._vandermonde(terms)
+        x = self._x
+        total = np.empty(count)
+        block = self.jm_block
         with np.errstate(all="ignore"):
-            total = np.sum(parts[0] / parts[1], axis=1)
+            for start in range(0, count, block):
+                stop = min(count, start + block)
+                v = (coeffs[start:stop].reshape(-1, terms) @ vander).reshape(stop - start, 4, -1)
+                v *= v
+                num_sq = v[:, 1] * x
+                num_sq += v[:, 0]
+                den_sq = v[:, 3] * x
+                den_sq += v[:, 2]
+                num_sq /= den_sq
+                total[start:stop] = num_sq.sum(axis=1)
         return np.sqrt(2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step * total)
+
+    #: Designs per block of the Jm sum (keeps its (block, 1571) arrays in cache).
+    jm_block = 128
 
     def _vandermonde(self, terms: int) -> np.ndarray:
         if terms not in self._vander_cache:
