@@ -6,10 +6,15 @@ temporary results directory, all CPUs). Prints one JSON object:
 evaluations, evaluations per second of optimiser time), ``total_wall_s``,
 ``evaluations``, ``evaluations_per_s`` (total evaluations / total wall time
 of the optimisations computed in this run) and the machine's CPU count.
-Target for the full profile on a 2-core machine: at most 15 minutes.
+Each study also lists its summary rows (``summary``: label, case, index,
+value [SI], change_percent [%]), the headline optima.
+Target for the full profile on a 2-core machine: at most 3 minutes.
 
 ``--results-dir results`` keeps the results (and reuses what is already
-cached there, which then is not re-timed).
+cached there, which then is not re-timed). ``--output FILE`` also writes the
+JSON object to FILE (e.g. ``results/bench/studies-full-fast.json``, which
+``book/reproducibility.md`` shows through its notebook's table); ``--dask
+ADDRESS`` runs the optimisations on Dask (see ``iwm optimise --dask``).
 """
 
 from __future__ import annotations
@@ -40,18 +45,33 @@ def main(argv=None) -> int:
     parser.add_argument("--results-dir", default=None, help="keep results here (default: a fresh temporary directory)")
     parser.add_argument("--studies", default=",".join(STUDIES), help="comma-separated studies (default: all)")
     parser.add_argument("--summary", action="store_true", help="also print each study's summary table (to stderr)")
+    parser.add_argument("--output", default=None, help="also write the JSON report to this file")
+    parser.add_argument("--dask", default=None, help="run on Dask: 'local' or tcp://HOST:PORT")
     args = parser.parse_args(argv)
     names = [n.strip() for n in args.studies.split(",") if n.strip()]
 
     with tempfile.TemporaryDirectory(prefix="iwm-bench-") as tmp:
         results_dir = Path(args.results_dir) if args.results_dir else Path(tmp)
-        report: dict = {"profile": args.profile, "method": args.method, "cpus": os.cpu_count(), "studies": {}}
+        report: dict = {
+            "profile": args.profile,
+            "method": args.method,
+            "cpus": os.cpu_count(),
+            "load_average_at_start": list(os.getloadavg()),
+            "dask": args.dask,
+            "studies": {},
+        }
         started = time.perf_counter()
         for name in names:
             before = _cached_keys(results_dir)
             t0 = time.perf_counter()
             records = run_study(
-                name, args.profile, method=args.method, n_jobs=args.jobs, results_dir=results_dir, progress=False
+                name,
+                args.profile,
+                method=args.method,
+                n_jobs=args.jobs,
+                results_dir=results_dir,
+                progress=False,
+                dask=args.dask,
             )
             wall = time.perf_counter() - t0
             new = _cached_keys(results_dir) - before
@@ -69,6 +89,10 @@ def main(argv=None) -> int:
                 "evaluations": evaluations,
                 "optimiser_time_s": round(cpu, 2),
                 "evaluations_per_optimiser_s": round(evaluations / cpu) if cpu else None,
+                "summary": [
+                    {key: row[key] for key in ("label", "case", "index", "value", "change_percent")}
+                    for row in summarise(name, records)
+                ],
             }
             if args.summary:
                 print(f"== {name}\n{format_summary(summarise(name, records))}", file=sys.stderr, flush=True)
@@ -81,7 +105,12 @@ def main(argv=None) -> int:
             evaluations_per_s=round(evaluations / total) if total else None,
             results_dir=str(results_dir) if args.results_dir else None,
         )
-    print(json.dumps(report, indent=1))
+    text = json.dumps(report, indent=1)
+    print(text)
+    if args.output:
+        out = Path(args.output)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text + "\n", encoding="utf-8")
     return 0
 
 

@@ -194,6 +194,31 @@ def _setup_indices(sub: argparse._SubParsersAction) -> None:
 
 
 # --------------------------------------------------------------------------
+# --dask (iwm optimise, iwm reproduce)
+
+
+def _dask_option(value: str | None) -> str | None:
+    """The checked value of ``--dask`` (None if not given); a bad one is a usage error."""
+    from .studies.cluster import check_dask
+
+    if value is None:
+        return None
+    with _as_usage_error():
+        return check_dask(value)
+
+
+def _add_dask_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--dask",
+        default=None,
+        metavar="local|tcp://HOST:PORT",
+        action=_Once,
+        help="run the optimisations on Dask: 'local' (a LocalCluster here) or an existing scheduler's address "
+        "(the cache is still written by this process)",
+    )
+
+
+# --------------------------------------------------------------------------
 # iwm optimise STUDY
 
 
@@ -210,6 +235,9 @@ def _cmd_optimise(args: argparse.Namespace) -> int:
         options = dict(parse_parameter(item) for item in args.option) or None
         path = result_path(args.study, args.profile, options=options, **inputs)
         check_jobs(args.jobs)
+        from .studies.cluster import dask_from_env
+
+        dask = _dask_option(args.dask) if args.dask is not None else dask_from_env()
     args._results_dir = args.results_dir
     started = time.perf_counter()
     records = run_study(
@@ -223,6 +251,7 @@ def _cmd_optimise(args: argparse.Namespace) -> int:
         results_dir=args.results_dir,
         progress=not args.no_progress,
         options=options,
+        dask=dask,
     )
     print(
         f"study {args.study} ({args.profile} profile, method {args.method or 'fast'}): {len(records)} records -> {path}"
@@ -250,6 +279,7 @@ def _setup_optimise(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--method", choices=METHODS, default=None, action=_Once, help="optimiser (default fast)")
     p.add_argument("--seed", type=int, default=0, action=_Once, help="random seed (default 0)")
     p.add_argument("--jobs", type=int, default=None, action=_Once, help="parallel workers (default: all CPUs)")
+    _add_dask_option(p)
     p.add_argument(
         "--results-dir", default="results", action=_Once, help="where results and the cache go (default results)"
     )
@@ -332,21 +362,46 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
             parameters[key] = value
         root = project_root()
     args._results_dir = args.results_dir or root / "results"
-    try:
-        reproduce(
-            profile=args.profile,
-            only=args.only,
-            parameters=parameters,
-            build=not args.no_build,
-            results_dir=args.results_dir,
-            book_dir=args.book_dir,
-            root=root,
-        )
-    except InputError as exc:
-        raise UsageError(str(exc)) from None
-    except (ChapterFailed, BookBuildFailed) as exc:
-        raise Failure(str(exc)) from None
+    dask = _dask_option(args.dask)
+    with contextlib.ExitStack() as stack:
+        if dask is not None:
+            stack.enter_context(_dask_environment(dask))
+        try:
+            reproduce(
+                profile=args.profile,
+                only=args.only,
+                parameters=parameters,
+                build=not args.no_build,
+                results_dir=args.results_dir,
+                book_dir=args.book_dir,
+                root=root,
+            )
+        except InputError as exc:
+            raise UsageError(str(exc)) from None
+        except (ChapterFailed, BookBuildFailed) as exc:
+            raise Failure(str(exc)) from None
     return 0
+
+
+@contextlib.contextmanager
+def _dask_environment(dask: str) -> Iterator[None]:
+    """Set ``IWM_DASK`` for the notebooks; ``local`` starts one LocalCluster that every chapter shares."""
+    import os
+
+    from .studies.cluster import DASK_ENV, dask_client
+
+    address = dask
+    if dask == "local":
+        address = dask_client("local").scheduler.address  # tcp://127.0.0.1:PORT, reachable from the kernels
+    old = os.environ.get(DASK_ENV)
+    os.environ[DASK_ENV] = address
+    try:
+        yield
+    finally:
+        if old is None:
+            os.environ.pop(DASK_ENV, None)
+        else:
+            os.environ[DASK_ENV] = old
 
 
 def _setup_reproduce(sub: argparse._SubParsersAction) -> None:
@@ -376,6 +431,7 @@ def _setup_reproduce(sub: argparse._SubParsersAction) -> None:
         help="notebook parameter, value read as YAML (e.g. speed_kmh=90, 'params={m2: 380}'); repeatable",
     )
     p.add_argument("--no-build", action="store_true", help="execute the notebooks but do not build the book")
+    _add_dask_option(p)
     p.add_argument("--results-dir", default=None, metavar="DIR", action=_Once, help="study results (default results/)")
     p.add_argument(
         "--book-dir",

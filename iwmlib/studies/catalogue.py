@@ -63,6 +63,7 @@ from ..parameters import VehicleParameters
 from ..quantities import ELEMENT_NAMES
 from ..road import Road
 from . import summary
+from .cluster import check_dask, dask_from_env
 from .engine import Context, default_record, staged, start_point
 from .profiles import PROFILE_SETTINGS, PROFILES, Profile
 from .records import (
@@ -594,6 +595,7 @@ def _context(
     progress: bool,
     layouts: Sequence[str] | None,
     options: Mapping | None = None,
+    dask=None,
 ) -> Context:
     _check_name(name)
     if profile not in PROFILES:
@@ -617,6 +619,7 @@ def _context(
         progress=progress,
         layouts=_check_layouts(layouts, PROFILE_SETTINGS[profile]),
         options=_check_options(name, options, PROFILE_SETTINGS[profile]),
+        dask=dask_from_env() if dask is None else check_dask(dask),
     )
 
 
@@ -633,6 +636,7 @@ def _dependency(ctx: Context, name: str) -> list[dict]:
         results_dir=ctx.results_dir,
         progress=ctx.progress,
         layouts=ctx.layouts,
+        dask=ctx.dask,
     )
 
 
@@ -649,6 +653,7 @@ def run_study(
     progress: bool = True,
     layouts: Sequence[str] | None = None,
     options: Mapping | None = None,
+    dask=None,
 ) -> list[dict]:
     """Run (or resume, or read from the cache) one study.
 
@@ -682,6 +687,14 @@ def run_study(
         ``["c", "b"]``), ``span`` (relative variation, 0 < span < 1;
         default the profile's ``spread``, 0.2) and ``grid`` (odd points per
         axis; default the profile's).
+    dask : str or distributed.Client, optional
+        Run the optimisations on a Dask cluster instead of joblib's
+        processes: ``"local"`` (a ``LocalCluster`` of this machine), the
+        address of a running ``dask scheduler`` (``"tcp://HOST:PORT"``) or
+        a client (see :mod:`~iwmlib.studies.cluster`). By default the
+        environment variable ``IWM_DASK`` is read (unset: joblib). The
+        records do not depend on where they were computed, and the cache
+        is written by this process.
 
     Returns
     -------
@@ -694,12 +707,12 @@ def run_study(
     ------
     ValueError
         For an unknown study, profile, method or layout, or a bad seed,
-        number of jobs or option.
+        number of jobs, option or Dask address.
     OSError
         If the results directory cannot be written and something had to be
-        computed or stored.
+        computed or stored, or the Dask scheduler cannot be reached.
     """
-    ctx = _context(name, profile, params, road, method, seed, n_jobs, results_dir, progress, layouts, options)
+    ctx = _context(name, profile, params, road, method, seed, n_jobs, results_dir, progress, layouts, options, dask)
     ctx.results_dir.mkdir(
         parents=True, exist_ok=True
     )  # a path that cannot be a directory fails here, not after the work

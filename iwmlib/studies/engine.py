@@ -8,11 +8,14 @@ only what is missing and an interrupted study resumes. A cached record is
 used only after it is checked against what was asked (:func:`cache_problem`):
 its stored key, schema, problem and settings must match and its indices must
 be those of its design; otherwise it is recomputed, and reported once.
-Workers only compute; the parent process writes the cache.
+Workers only compute; the parent process writes the cache, so the workers
+of a Dask cluster (:mod:`~iwmlib.studies.cluster`) need no shared file
+system for a run to cache and resume.
 """
 
 from __future__ import annotations
 
+import contextlib
 import math
 import warnings
 from collections.abc import Iterable, Mapping, Sequence
@@ -35,6 +38,7 @@ from ..optimise import (
 )
 from ..parameters import VehicleParameters
 from ..road import Road
+from .cluster import dask_backend
 from .profiles import PROFILE_SETTINGS, Profile, Stage
 
 __all__ = ["Task", "Context", "CacheMismatchWarning", "cache_problem", "staged", "start_point", "default_record"]
@@ -98,6 +102,21 @@ class Task:
 def _solve(i: int, task: Task) -> tuple[int, dict]:
     """Optimise task number ``i`` (runs in a worker); returns (i, record)."""
     return i, task.solve()
+
+
+def _solve_on_cluster(i: int, task: Task) -> tuple[int, dict]:
+    """:func:`_solve` on a Dask worker: BLAS and OpenMP held to one thread for the worker's whole process.
+
+    A worker runs several tasks in threads of one process; the thread-pool
+    limit that :func:`~iwmlib.optimise.optimise` sets and restores is
+    process-wide, so one task's restore would otherwise let another's
+    linear algebra run multi-threaded, and round differently from a joblib
+    run.
+    """
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)  # not restored: the worker only runs optimisations
+    return _solve(i, task)
 
 
 def _close(a: Any, b: Any) -> bool:
@@ -181,7 +200,7 @@ class Context:
     seed : int
         Seed of every optimisation.
     n_jobs : int
-        Parallel workers (joblib); 1 runs in-process.
+        Parallel workers (joblib); 1 runs in-process (ignored with ``dask``).
     results_dir : Path
         Where the cache is.
     progress : bool
@@ -191,6 +210,10 @@ class Context:
     options : dict
         The study's own options, checked and resolved (see
         :func:`iwmlib.studies.run_study`); empty for most studies.
+    dask : str or distributed.Client, optional
+        Run the optimisations on this Dask cluster (``"local"``, an address
+        such as ``"tcp://HOST:PORT"``, or a client; see
+        :mod:`~iwmlib.studies.cluster`) instead of joblib's processes.
     """
 
     name: str
@@ -204,6 +227,7 @@ class Context:
     progress: bool
     layouts: tuple[str, ...]
     options: dict = field(default_factory=dict)
+    dask: Any = None
     profile: Profile = field(init=False)
     recomputed: list = field(init=False, default_factory=list)
 
@@ -260,15 +284,21 @@ class Context:
             unit="opt",
             leave=False,
         ) as bar:
-            if len(todo) <= 1 or self.n_jobs == 1:
-                results = (_solve(i, tasks[i]) for i in todo)
-            else:
-                parallel = Parallel(n_jobs=self.n_jobs, return_as="generator_unordered")
-                results = parallel(delayed(_solve)(i, tasks[i]) for i in todo)
-            for i, record in results:
-                self.cache.put(keys[i], record)  # the parent writes: workers need no shared file system
-                records[i] = record
-                bar.update()
+            with contextlib.ExitStack() as stack:
+                if todo and self.dask is not None:  # the cluster sets the worker count
+                    stack.enter_context(dask_backend(self.dask))
+                    results = Parallel(n_jobs=-1, return_as="generator_unordered")(
+                        delayed(_solve_on_cluster)(i, tasks[i]) for i in todo
+                    )
+                elif len(todo) <= 1 or self.n_jobs == 1:
+                    results = (_solve(i, tasks[i]) for i in todo)
+                else:
+                    parallel = Parallel(n_jobs=self.n_jobs, return_as="generator_unordered")
+                    results = parallel(delayed(_solve)(i, tasks[i]) for i in todo)
+                for i, record in results:
+                    self.cache.put(keys[i], record)  # the parent writes: workers need no shared file system
+                    records[i] = record
+                    bar.update()
         return [self.labelled(task.labels, rec) for task, rec in zip(tasks, records)]
 
     def labelled(self, labels: Mapping, record: Mapping) -> dict:
