@@ -100,8 +100,17 @@ class Task:
 
 
 def _solve(i: int, task: Task) -> tuple[int, dict]:
-    """Optimise task number ``i`` (runs in a worker); returns (i, record)."""
+    """Optimise task number ``i`` (runs in a worker); returns (i, record).
+
+    Warnings print as one line without the file path (a worker's stderr can
+    end up in a chapter of the book).
+    """
+    warnings.formatwarning = _one_line_warning
     return i, task.solve()
+
+
+def _one_line_warning(message, category, filename, lineno, line=None) -> str:
+    return f"{category.__name__}: {message}\n"
 
 
 def _solve_on_cluster(i: int, task: Task) -> tuple[int, dict]:
