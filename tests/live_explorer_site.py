@@ -18,16 +18,11 @@ from pathlib import Path
 from typing import Self
 from urllib.parse import urlparse
 
+from browser import CHROMIUM as _BROWSER_CHROMIUM
+from browser import CHROMIUM_ARGS  # noqa: F401 (re-exported for the live explorer tests)
+
 ROOT = Path(__file__).resolve().parent.parent
-CHROMIUM = Path("/usr/bin/chromium")
-CHROMIUM_ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
+CHROMIUM = Path(_BROWSER_CHROMIUM)  # Debian's Chromium, flags as for the book's browser tests (tests/browser.py)
 LOCAL_HOSTS = {"127.0.0.1", "localhost", ""}
 
 

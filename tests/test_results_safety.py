@@ -7,24 +7,13 @@ import warnings
 from pathlib import Path
 
 import pytest
+from study_runs import LAYOUTS, quick_run, without_times
 
 import iwmlib.studies.engine as engine
 import iwmlib.studies.store as store
 from iwmlib.cli import main
 from iwmlib.road import Road
-from iwmlib.studies import CacheMismatchWarning, list_runs, load_study, run_study
-
-LAYOUTS = ("I-1", "III-3")
-
-
-def _run(name, results_dir, **kwargs):
-    kwargs.setdefault("layouts", LAYOUTS)
-    kwargs.setdefault("n_jobs", 1)
-    return run_study(name, "quick", results_dir=results_dir, progress=False, **kwargs)
-
-
-def _strip(records):
-    return [{k: v for k, v in rec.items() if k != "wall_time_s"} for rec in records]
+from iwmlib.studies import CacheMismatchWarning, list_runs, load_study
 
 
 def _snapshot(directory: Path) -> dict[str, bytes]:
@@ -35,7 +24,7 @@ def _snapshot(directory: Path) -> dict[str, bytes]:
 def strut_run(tmp_path_factory):
     """The strut study, quick profile, into a fresh results directory; (results_dir, records)."""
     results = tmp_path_factory.mktemp("results")
-    return results, _run("strut", results)
+    return results, quick_run("strut", results)
 
 
 def _copy(results: Path, tmp_path: Path) -> Path:
@@ -47,7 +36,7 @@ def _copy(results: Path, tmp_path: Path) -> Path:
 def test_a_rerun_with_other_inputs_adds_beside_the_old_results(strut_run, tmp_path):
     results = _copy(strut_run[0], tmp_path)
     before = _snapshot(results)
-    other = _run("strut", results, road=Road.from_kmh(90.0))
+    other = quick_run("strut", results, road=Road.from_kmh(90.0))
     after = _snapshot(results)
     assert all(after[name] == content for name, content in before.items())  # every old file byte-identical
     assert len(list((results / "strut").glob("*.json"))) == 2
@@ -65,7 +54,7 @@ def test_a_rerun_with_the_same_inputs_writes_nothing(strut_run, tmp_path, monkey
 
     monkeypatch.setattr(store, "atomic_write_json", refuse)  # a read-only results directory
     monkeypatch.setattr(engine.JsonCache, "put", refuse)
-    assert _run("strut", results) == strut_run[1]
+    assert quick_run("strut", results) == strut_run[1]
 
 
 def _cache_files(results: Path) -> list[Path]:
@@ -77,8 +66,8 @@ def test_a_swapped_cache_file_is_recomputed_not_used(strut_run, tmp_path):
     first, second = _cache_files(results)[:2]
     shutil.copy(second, first)
     with pytest.warns(CacheMismatchWarning, match="did not match what was asked"):
-        again = _run("strut", results)
-    assert _strip(again) == _strip(strut_run[1])
+        again = quick_run("strut", results)
+    assert without_times(again) == without_times(strut_run[1])
 
 
 @pytest.mark.parametrize(
@@ -99,11 +88,11 @@ def test_an_edited_cache_file_is_recomputed_not_used(strut_run, tmp_path, edit):
     target = _cache_files(results)[0]
     target.write_text(json.dumps(edit(json.loads(target.read_text()))))
     with pytest.warns(CacheMismatchWarning):
-        again = _run("strut", results)
-    assert _strip(again) == _strip(strut_run[1])
+        again = quick_run("strut", results)
+    assert without_times(again) == without_times(strut_run[1])
     with warnings.catch_warnings():
         warnings.simplefilter("error", CacheMismatchWarning)
-        assert _strip(_run("strut", results)) == _strip(strut_run[1])  # repaired: no second report
+        assert without_times(quick_run("strut", results)) == without_times(strut_run[1])  # repaired: no second report
 
 
 def test_a_stored_run_with_another_header_is_not_read(strut_run, tmp_path):

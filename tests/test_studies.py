@@ -4,32 +4,21 @@ import json
 
 import numpy as np
 import pytest
+from study_runs import LAYOUTS, quick_run, without_times
 
 import iwmlib.studies.engine as engine
 from iwmlib.cli import main
 from iwmlib.optimise import design_from_record
 from iwmlib.studies import PROFILE_SETTINGS, PROFILES, STUDIES, best, load_study, run_study, summarise
 
-LAYOUTS = ("I-1", "III-3")  # a small subset keeps the quick studies fast
 QUICK = PROFILE_SETTINGS["quick"]
-
-
-def _run(name, results_dir, **kwargs):
-    kwargs.setdefault("layouts", LAYOUTS)
-    kwargs.setdefault("n_jobs", 1)
-    return run_study(name, "quick", results_dir=results_dir, progress=False, **kwargs)
-
-
-def _strip(records):
-    """Records without the wall times (which differ between runs)."""
-    return [{k: v for k, v in rec.items() if k != "wall_time_s"} for rec in records]
 
 
 @pytest.fixture(scope="module")
 def quick(tmp_path_factory):
     """Every study, quick profile, run once into a temporary results directory."""
     results = tmp_path_factory.mktemp("results")
-    return results, {name: _run(name, results) for name in STUDIES}
+    return results, {name: quick_run(name, results) for name in STUDIES}
 
 
 def test_every_study_writes_its_records(quick):
@@ -215,13 +204,13 @@ def test_sensitivity_grids(quick):
 
 def test_sensitivity_of_other_elements_and_span(quick):
     results, records = quick
-    recs = _run("sensitivity", results, options={"elements": ["k", "c"], "span": 0.5, "grid": 3})
+    recs = quick_run("sensitivity", results, options={"elements": ["k", "c"], "span": 0.5, "grid": 3})
     for rec, old in zip(recs, records["sensitivity"]):
         assert rec["elements"] == ["k", "c"] and rec["optimum"] == old["optimum"]
         _check_grid(rec, 0.5, 3)
         # the rows vary the stiffness (where the layout has a spring), the columns the damping
         assert rec["row_factors"] == ([0.5, 1.0, 1.5] if "k" in rec[rec["slot"]] else [1.0])
-    one = _run("sensitivity", results, options={"elements": "b", "span": 0.1})
+    one = quick_run("sensitivity", results, options={"elements": "b", "span": 0.1})
     assert all(rec["column_factors"] == [1.0] and rec["elements"] == ["b"] for rec in one)
     # each set of options is its own stored run; the default one is untouched
     assert len(list((results / "sensitivity").glob("*.json"))) == 3
@@ -260,7 +249,7 @@ def test_cached_study_is_not_recomputed(quick, monkeypatch):
         raise AssertionError("a cached optimisation was recomputed")
 
     monkeypatch.setattr(engine, "optimise", fail)
-    assert _run("all", results) == records["all"]  # also re-reads bushes and strut
+    assert quick_run("all", results) == records["all"]  # also re-reads bushes and strut
 
 
 def test_interrupted_study_resumes(quick, tmp_path, monkeypatch):
@@ -276,7 +265,7 @@ def test_interrupted_study_resumes(quick, tmp_path, monkeypatch):
 
     monkeypatch.setattr(engine, "optimise", interrupted)
     with pytest.raises(KeyboardInterrupt):
-        _run("strut", tmp_path)
+        quick_run("strut", tmp_path)
     assert len(list((tmp_path / "cache").glob("*.json"))) == 3
     assert not (tmp_path / "strut").exists()
 
@@ -286,20 +275,20 @@ def test_interrupted_study_resumes(quick, tmp_path, monkeypatch):
 
     calls.clear()
     monkeypatch.setattr(engine, "optimise", counted)
-    resumed = _run("strut", tmp_path)
+    resumed = quick_run("strut", tmp_path)
     assert len(calls) == len(resumed) - 3
-    assert _strip(resumed) == _strip(records["strut"])
+    assert without_times(resumed) == without_times(records["strut"])
 
 
 def test_parallel_run_matches_serial(quick, tmp_path):
     _, records = quick
-    assert _strip(_run("strut", tmp_path, n_jobs=2)) == _strip(records["strut"])
+    assert without_times(quick_run("strut", tmp_path, n_jobs=2)) == without_times(records["strut"])
 
 
 def test_other_inputs_are_other_cache_entries(quick, tmp_path):
     from iwmlib import VehicleParameters
 
-    recs = _run("strut", tmp_path, layouts=("I-1",), params=VehicleParameters(m2=400.0), seed=1)
+    recs = quick_run("strut", tmp_path, layouts=("I-1",), params=VehicleParameters(m2=400.0), seed=1)
     assert all(rec["params"]["m2"] == 400.0 and rec["seed"] == 1 for rec in recs)
     assert {rec["key"] for rec in recs}.isdisjoint({rec["key"] for rec in quick[1]["strut"]})
 
