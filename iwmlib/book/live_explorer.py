@@ -2,11 +2,11 @@
 
 The page ``live-explorer`` of the book evaluates J1, J3, Jm and Jm,H2 of a
 design in JavaScript, with no kernel and no server: the same polynomial route
-as :class:`iwmlib.batch.BatchEvaluator` (float64, the same scaling,
+as :class:`iwmlib.indices.batch.BatchEvaluator` (float64, the same scaling,
 equilibration and refined solve; designs the float route cannot certify are
 decided and solved exactly, in BigInt rational arithmetic). What the browser
 cannot compute cheaply, the vehicle polynomials (exact, multilinear in the
-three admittances, :func:`iwmlib.exact.multilinear_transfer_polynomials`),
+three admittances, :func:`iwmlib.indices.rational.multilinear_transfer_polynomials`),
 is precomputed here and written with the layout catalogue, the default
 design and the benchmark indices as one JSON file.
 

@@ -8,7 +8,7 @@
 // accumulated in double-double (numpy: 80-bit long double), the frequency
 // scale w0 and the normalisation are powers of two and the right-hand side is
 // double-double, so the float system is exactly that of the coefficients.
-// Jm is the paper's 1571-point sum, evaluated as in iwmlib.batch.
+// Jm is the paper's 1571-point sum, evaluated as in iwmlib.indices.batch.
 import { polyAdd, polyMirror, polyMul, polyScale, cancelCommonS } from "./poly.js";
 import { admittanceRational } from "./networks.js";
 import { h2SquaredExact, isHurwitzExact } from "./exact.js";
@@ -18,7 +18,7 @@ export const INDEX_NAMES = ["J1", "J3", "Jm", "Jm_H2"];
 /** Outputs (from road velocity): body acceleration, tyre force, gap deformation. */
 export const OUTPUT_NAMES = ["acceleration", "tyre_force", "gap"];
 
-/** Float Routh test of ascending coefficients (iwmlib.batch.routh_stable). */
+/** Float Routh test of ascending coefficients (iwmlib.indices.batch.routh_stable). */
 export function routhStable(den) {
   const lead = den[den.length - 1];
   const sign = lead > 0 ? 1 : lead < 0 ? -1 : 0;
@@ -129,7 +129,7 @@ function residual(mat, rhs, rhsLow, x) {
 
 /**
  * LU solve of mat x = rhs + rhsLow with `steps` refinement steps
- * (iwmlib.batch._refined_solve): [x, |last correction|], or [null, null]
+ * (iwmlib.indices.batch._refined_solve): [x, |last correction|], or [null, null]
  * for an exactly singular matrix.
  */
 export function refinedSolve(mat, rhs, rhsLow, steps = 2) {
@@ -167,7 +167,7 @@ function evenSquare(b) {
 
 /**
  * Squared H2 norms (1/2 pi) int |num/den|^2 dw of several outputs by the
- * scaled, equilibrated float spectral split of iwmlib.batch.h2_squared.
+ * scaled, equilibrated float spectral split of iwmlib.indices.batch.h2_squared.
  * One deliberate difference: every scaling (the frequency w0, the norm, the
  * row and column equilibration) is a power of two and the right-hand side is
  * kept in double-double, so the float system is the exact system of the
@@ -285,7 +285,7 @@ export function createEvaluator(data) {
 
   const count = xs.length;
   const sqrtXs = Float64Array.from(sqrtX);
-  /** sum_i coeffs[i] V[i] over the grid, into `out` (the matrix product of iwmlib.batch). */
+  /** sum_i coeffs[i] V[i] over the grid, into `out` (the matrix product of iwmlib.indices.batch). */
   function vanderProduct(coeffs, out) {
     out.fill(0);
     const V = vandermonde(coeffs.length);

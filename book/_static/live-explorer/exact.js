@@ -63,7 +63,7 @@ export function ratioToFloat(num, den, exp) {
 
 /**
  * Exact Routh-Hurwitz test of ascending float coefficients: true if every
- * root has Re < 0 (iwmlib.exact.is_hurwitz). The leading principal minors of
+ * root has Re < 0 (iwmlib.indices.rational.is_hurwitz). The leading principal minors of
  * the Hurwitz matrix are the pivots of a fraction-free (Bareiss) elimination
  * without row exchanges; all must be positive.
  */
@@ -98,7 +98,7 @@ export function isHurwitzExact(coefficients) {
 }
 
 /**
- * (1/2 pi) int |N/D|^2 dw for several numerators, exactly (iwmlib.exact.h2_squared_exact):
+ * (1/2 pi) int |N/D|^2 dw for several numerators, exactly (iwmlib.indices.rational.h2_squared_exact):
  * the spectral split N(s)N(-s) = D(s)X(-s) + D(-s)X(s), ||N/D||^2 = x_{n-1}/d_n,
  * with x_{n-1} from one fraction-free elimination of the augmented system.
  *
