@@ -31,6 +31,7 @@ from ..paper import PAPER_RESULTS
 from ..parameters import VehicleParameters
 from ..quantities import DEFAULT_KAPPA, DEFAULT_SPEED_KMH
 from ..road import Road
+from ..studies.engine import one_line_warning
 from .chapters import project_root
 from .parameters import COMMON_PARAMETERS, check_parameters, notebook_parameters
 from .plots import use_book_style
@@ -267,10 +268,6 @@ def glue(name: str, value: Any, display: bool = False) -> None:
         plt.close(value)
 
 
-def _short_warning(message, category, filename, lineno, line=None) -> str:
-    return f"{category.__name__}: {message}\n"
-
-
 def setup(namespace: Mapping[str, Any], check: bool = True, **extra: Any) -> Run:
     """The one setup call of a chapter: check its parameters, set the figure style, return the :class:`Run`.
 
@@ -297,7 +294,7 @@ def setup(namespace: Mapping[str, Any], check: bool = True, **extra: Any) -> Run
             raise ValueError(f"unknown layout {unknown[0]!r}; known: {', '.join(LAYOUTS)}")
         run.layouts = tuple(layouts) or None
     run.extra.update(extra)
-    warnings.formatwarning = _short_warning  # no file paths of this machine in the chapter
+    warnings.formatwarning = one_line_warning  # no file paths of this machine in the chapter
     use_book_style()
     glue("profile_note", run.paper_note)
     return run

@@ -713,9 +713,8 @@ def run_study(
         computed or stored, or the Dask scheduler cannot be reached.
     """
     ctx = _context(name, profile, params, road, method, seed, n_jobs, results_dir, progress, layouts, options, dask)
-    ctx.results_dir.mkdir(
-        parents=True, exist_ok=True
-    )  # a path that cannot be a directory fails here, not after the work
+    # a path that cannot be a directory fails here, not after the work
+    ctx.results_dir.mkdir(parents=True, exist_ok=True)
     records = CATALOGUE[name].run(ctx)
     ctx.report_recomputed()
     write_run(ctx.results_dir, name, run_inputs(ctx), records)

@@ -105,11 +105,12 @@ def _solve(i: int, task: Task) -> tuple[int, dict]:
     Warnings print as one line without the file path (a worker's stderr can
     end up in a chapter of the book).
     """
-    warnings.formatwarning = _one_line_warning
+    warnings.formatwarning = one_line_warning
     return i, task.solve()
 
 
-def _one_line_warning(message, category, filename, lineno, line=None) -> str:
+def one_line_warning(message, category, filename, lineno, line=None) -> str:
+    """A :func:`warnings.formatwarning` that prints ``Category: message``, without the file path."""
     return f"{category.__name__}: {message}\n"
 
 
