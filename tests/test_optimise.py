@@ -305,8 +305,9 @@ def test_start_points_are_used():
     found = optimise(problem, "fast", SMALL).record
     tiny = Budget(population=2, generations=1, local_evaluations=1)
     rec = optimise(problem, "fast", tiny, start_points=[start_point_from_record(found, problem)]).record
-    assert rec["start_points"] == 1 and rec["Jm"] <= found["Jm"]
-    assert optimise(problem, "fast", tiny).record["Jm"] > found["Jm"]
+    # the start point passes through log10 and back: equal to an ulp or two of its values
+    assert rec["start_points"] == 1 and rec["Jm"] <= found["Jm"] * (1 + 1e-12)
+    assert optimise(problem, "fast", tiny).record["Jm"] > found["Jm"] * (1 + 1e-12)
 
 
 def test_bounds_are_respected():

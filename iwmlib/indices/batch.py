@@ -11,15 +11,17 @@ state-space/Lyapunov path of :mod:`iwmlib.indices`:
 2. H2 norms: ||N/D||_2^2 = x_{n-1}/d_n where X solves the linear
    "spectral split" N(s)N(-s) = D(s)X(-s) + D(-s)X(s) (the method behind
    the classical integral tables of James, Nichols & Phillips 1947), one
-   batched n x n solve per design after scaling s to the design's natural
+   n x n solve per design (LU, in a compiled loop over the designs,
+   :mod:`iwmlib.indices.kernels`) after scaling s to the design's natural
    frequency; every scaling is a power of two, so the float system is
    exactly that of the coefficients, and the refinement's residuals are
-   formed in long double. An adjoint of the solve bounds the effect of the
+   formed to twice the working precision. An adjoint of the solve bounds the effect of the
    coefficients' own rounding: a design where it exceeds
    ILL_CONDITIONED_RTOL is flagged (``BatchIndices.ill_conditioned``).
 3. Jm: the paper's 1571-point sum of |N/D|^2, with the real and imaginary
-   parts of N(j w) and D(j w) evaluated for a block of designs by one
-   matrix product with a fixed Vandermonde matrix in x = (w / w_max)^2.
+   parts of N(j w) and D(j w) evaluated as polynomials in
+   x = (w / w_max)^2 by Horner's rule, compiled and vectorised over the
+   grid points.
 4. Stability: a vectorised Routh test of D. A design it cannot certify in
    floating point (a very lightly damped mode, whose H2 system is then
    nearly singular too) is decided by an exact Routh test, and its H2
@@ -49,6 +51,7 @@ from ..model import Design, LumpedModel, iwm_model
 from ..networks import LAYOUTS, Absorber, Network, rational, symbols
 from ..quantities import SLOTS
 from ..road import Road
+from . import kernels
 from .definitions import jm_grid, jm_step
 from .rational import h2_squared_exact, is_hurwitz, multilinear_transfer_polynomials
 from .statespace import state_space_indices
@@ -154,9 +157,10 @@ def h2_squared(
     Returns
     -------
     h2 : ndarray, shape (N, p)
-        NaN where the refined float solve has not converged to ~1e-11
-        (an ill-conditioned system: a nearly undamped mode); the caller
-        then uses :func:`iwmlib.indices.rational.h2_squared_exact`.
+        NaN where the refined float solve has not converged to
+        :data:`CONVERGED_RTOL` (an ill-conditioned system: a nearly undamped
+        mode); the caller then uses
+        :func:`iwmlib.indices.rational.h2_squared_exact`.
     relative_error : ndarray, shape (N, p)
         Only with ``num_error`` and ``den_error``: sum over the
         coefficients of |d h2 / d coefficient| times its error bound,
@@ -167,150 +171,33 @@ def h2_squared(
 
     Notes
     -----
-    Every scaling is a power of two: the frequency scale w0 (s = w0 sigma,
-    w0 the geometric mean of the pole magnitudes rounded to a power of
-    two), the normalisation of the coefficients and the row and column
-    equilibration. The float system is therefore exactly the system of the
-    given coefficients, its right-hand side (products of coefficients) is
-    formed in ``numpy.longdouble`` and the residuals of the refinement too,
-    so the refined solve converges to the exact H2 norm of the coefficients
-    (to ~1e-15 relative on the optimiser's bound corners; the browser
-    port's double-double arithmetic does the same).
+    The compiled loop :func:`iwmlib.indices.kernels.h2_solve`. Every
+    scaling is a power of two: the frequency scale w0 (s = w0 sigma, w0 the
+    geometric mean of the pole magnitudes rounded to a power of two), the
+    normalisation of the coefficients and the row and column equilibration.
+    The float system is therefore exactly the system of the given
+    coefficients; its right-hand side (products of coefficients) is formed
+    exactly and the residuals of the refinement to twice the working
+    precision, so the refined solve converges to the exact H2 norm of the
+    coefficients (to ~1e-15 relative on the optimiser's bound corners; the
+    browser port's double-double arithmetic does the same).
     """
-    N, n1 = den.shape
-    n = n1 - 1
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        w0 = np.abs(den[:, 0] / den[:, -1]) ** (1.0 / n)
-    w0 = _power_of_two(np.where(np.isfinite(w0) & (w0 > 0), w0, 1.0))
-    powers = w0[:, None] ** np.arange(n1)  # exact: powers of two
-    a = den * powers
-    norm = _power_of_two(np.abs(a).max(axis=-1))
-    a = a / norm[:, None]
-    bnum = num * (powers[:, None, : num.shape[-1]] / norm[:, None, None])
-    # matrix: row m (power s^{2m}), column j: 2 (-1)^j a_{2m-j}
-    m_idx = np.arange(n)[:, None]
-    j_idx = np.arange(n)[None, :]
-    k = 2 * m_idx - j_idx
-    valid = (k >= 0) & (k <= n)
-    sign = 2.0 * (-1.0) ** j_idx
-    mat = np.where(valid, sign * a[:, np.clip(k, 0, n)], 0.0)
-    # rhs: coefficients s^{2m} of B(s) B(-s), in long double
-    bb = _even_square(bnum)  # (N, p, <= n)
-    rhs = np.zeros((N, n, bnum.shape[1]), dtype=np.longdouble)
-    rhs[:, : min(n, bb.shape[-1]), :] = np.swapaxes(bb, 1, 2)[:, :n, :]
-    # equilibrate rows, then columns (the unknowns), by powers of two (exact)
-    row = _power_of_two(np.abs(mat).max(axis=2, keepdims=True))
-    mat = mat / row
-    rhs = rhs / row
-    col = _power_of_two(np.abs(mat).max(axis=1, keepdims=True))
-    mat = mat / col
-    y, change, inv = _refined_solve(mat, rhs)
-    last = y[:, n - 1, :]
-    result = last / col[:, 0, n - 1, None] / a[:, n, None] * w0[:, None]
-    converged = np.all(change[:, n - 1, :] <= 1e-11 * np.abs(last), axis=1)
-    result[~converged] = np.nan
-    if num_error is None or den_error is None:
-        return result
-    # first-order error propagation through mat y = rhs by the adjoint
-    # lam = e_{n-1}^T mat^-1: |dy_{n-1}| <= |lam| (|dmat| |y| + |drhs|)
-    ea = den_error * powers / norm[:, None]
-    emat = np.where(valid, 2.0 * ea[:, np.clip(k, 0, n)], 0.0) / row / col
-    eb = num_error * (powers[:, None, : num.shape[-1]] / norm[:, None, None])
-    m = bnum.shape[-1]
-    full = np.zeros(bnum.shape[:-1] + (2 * m - 1,))
-    for i in range(m):
-        full[..., i : i + m] += 2.0 * np.abs(bnum[..., i, None]) * eb
-    erhs = np.zeros((N, n, bnum.shape[1]))
-    even = full[..., ::2]
-    erhs[:, : min(n, even.shape[-1]), :] = np.swapaxes(even, 1, 2)[:, :n, :]
-    erhs = erhs / row
-    lam = np.abs(inv[:, n - 1, :])  # (N, n)
-    with np.errstate(all="ignore"):
-        dy = np.einsum("nm,nmp->np", lam, emat @ np.abs(y) + erhs)
-        rel = dy / np.abs(last) + (ea[:, n] / np.abs(a[:, n]))[:, None]
-    return result, rel
+    num = np.ascontiguousarray(num, dtype=float)
+    den = np.ascontiguousarray(den, dtype=float)
+    with_errors = num_error is not None and den_error is not None
+    if with_errors:
+        den_error = np.ascontiguousarray(den_error, dtype=float)
+        num_error = np.ascontiguousarray(num_error, dtype=float)
+    else:
+        den_error, num_error = np.empty((0, den.shape[1])), np.empty((0,) + num.shape[1:])
+    h2, change, rel = kernels.h2_solve(den, num, den_error, num_error)
+    h2[~(change <= CONVERGED_RTOL)] = np.nan
+    return (h2, rel) if with_errors else h2
 
 
-def _even_square(b: np.ndarray) -> np.ndarray:
-    """Coefficients of s^0, s^2, s^4, ... of b(s) b(-s), in ``numpy.longdouble``.
-
-    Parameters
-    ----------
-    b : ndarray, shape (..., m)
-        Ascending coefficients.
-
-    Returns
-    -------
-    ndarray of longdouble, shape (..., m)
-        Entry i multiplies s^(2 i). Formed in long double (64-bit mantissa
-        on x86, plain float64 elsewhere), so each coefficient carries far
-        less rounding than the float64 solve that uses it.
-    """
-    bl = np.asarray(b).astype(np.longdouble)
-    m = bl.shape[-1]
-    mirrored = bl * (-1.0) ** np.arange(m)
-    full = np.zeros(bl.shape[:-1] + (2 * m - 1,), dtype=np.longdouble)
-    for i in range(m):
-        full[..., i : i + m] += bl[..., i, None] * mirrored
-    return full[..., ::2]
-
-
-def _power_of_two(x: np.ndarray) -> np.ndarray:
-    """Nearest power of two to each positive entry (1 for zeros)."""
-    with np.errstate(divide="ignore"):
-        return np.where(x > 0, np.exp2(np.round(np.log2(np.where(x > 0, x, 1.0)))), 1.0)
-
-
-def _refined_solve(mat: np.ndarray, rhs: np.ndarray, steps: int = 2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Batched solve with iterative refinement, and its last correction.
-
-    The Hurwitz-type systems of stiff designs are ill-conditioned; without
-    refinement J1 loses up to ~1e-4 relative in the corners of the design
-    space. The inverse of each matrix is formed once (one batched LAPACK
-    call) and reused for every correction; the residual rhs - mat @ x is
-    formed in ``numpy.longdouble`` (80-bit on x86, plain float64
-    elsewhere), which keeps the refinement converging for condition
-    numbers close to 1/eps.
-
-    Parameters
-    ----------
-    mat : ndarray, shape (N, n, n)
-    rhs : ndarray, shape (N, n, p)
-        Float64 or long double.
-
-    Returns
-    -------
-    x : ndarray
-        Solution (NaN for singular systems).
-    change : ndarray
-        Magnitude of the last correction: small where refinement has
-        converged, comparable to x where the system is too ill-conditioned.
-    inv : ndarray
-        The inverses (NaN where a matrix is singular).
-    """
-    rhs_l = rhs.astype(np.longdouble)
-    with np.errstate(all="ignore"):
-        try:
-            inv = np.linalg.inv(mat)
-        except np.linalg.LinAlgError:  # some system is singular: invert one by one
-            inv = np.full(mat.shape, np.nan)
-            for i in range(len(mat)):
-                try:
-                    inv[i] = np.linalg.inv(mat[i])
-                except np.linalg.LinAlgError:
-                    pass
-        x = inv @ rhs_l.astype(float)
-        mat_l = mat.astype(np.longdouble)
-        change = np.full(x.shape, np.inf)
-        for _ in range(steps):
-            residual = rhs_l - mat_l @ x.astype(np.longdouble)
-            correction = inv @ residual.astype(float)
-            x = x + correction
-            change = np.abs(correction)
-    bad = ~np.all(np.isfinite(x), axis=(1, 2))
-    x[bad] = np.nan
-    change[bad] = np.inf
-    return x, change, inv
+#: Relative size of the last refinement correction below which an H2 solve
+#: counts as converged.
+CONVERGED_RTOL = 1e-11
 
 
 class BatchEvaluator:
@@ -398,13 +285,11 @@ class BatchEvaluator:
         self._jm_omega = omega
         self._omega_ref = float(max(omega.max(), 1.0))
         self._x = (omega / self._omega_ref) ** 2
-        self._sqrt_x = np.sqrt(self._x)[None, :]
-        self._vander_cache: dict[int, np.ndarray] = {}
         self._tensor_cache: dict[tuple[int, ...], tuple[np.ndarray, dict[str, slice]]] = {}
 
     #: Designs evaluated together; bounds the memory of the Jm sum and keeps
     #: the work arrays in cache.
-    chunk_size = 256
+    chunk_size = 2048
 
     # ------------------------------------------------------------------
     def _values_by_slot(self, values) -> tuple[dict[str, dict[str, np.ndarray]], int]:
@@ -632,49 +517,24 @@ class BatchEvaluator:
         """The paper's Eq. 6 sum for every design of the batch [m].
 
         N(j w) and D(j w) are evaluated through their even and odd parts,
-        polynomials in x = (w / w_ref)^2 on [0, 1]: the four coefficient
-        sets of a block of designs are stacked and multiplied at once with
-        the fixed Vandermonde matrix of the grid (one matrix product per
-        block, in blocks that keep the work arrays in cache). Forming
+        polynomials in x = (w / w_ref)^2 on [0, 1], by Horner's rule in a
+        compiled loop over designs and blocks of grid points
+        (:func:`iwmlib.indices.kernels.jm_sums`). Forming
         |N(j w)|^2 and |D(j w)|^2 as polynomials in x instead would square
         the condition number of the evaluation near a lightly damped mode
         (measured: Jm off by up to 3e-5 on random inerter designs, against
         1e-11 this way).
         """
-        parts = []
+        halves = []
         for c in (num, den):
             c = poly.scale(c, self._omega_ref)  # s = w_ref * sigma
-            for half in (c[:, 0::2], c[:, 1::2]):
-                parts.append(half * (-1.0) ** np.arange(half.shape[-1]))
-        terms = max(p.shape[-1] for p in parts)
-        count = len(num)
-        coeffs = np.zeros((count, 4, terms))
-        for i, p in enumerate(parts):
-            coeffs[:, i, : p.shape[-1]] = p
-        vander = self._vandermonde(terms)
-        x = self._x
-        total = np.empty(count)
-        block = self.jm_block
-        with np.errstate(all="ignore"):
-            for start in range(0, count, block):
-                stop = min(count, start + block)
-                v = (coeffs[start:stop].reshape(-1, terms) @ vander).reshape(stop - start, 4, -1)
-                v *= v
-                num_sq = v[:, 1] * x
-                num_sq += v[:, 0]
-                den_sq = v[:, 3] * x
-                den_sq += v[:, 2]
-                num_sq /= den_sq
-                total[start:stop] = num_sq.sum(axis=1)
+            terms = (c.shape[-1] + 1) // 2
+            both = np.zeros((len(c), 2, terms))
+            for i, half in enumerate((c[:, 0::2], c[:, 1::2])):
+                both[:, i, : half.shape[-1]] = half * (-1.0) ** np.arange(half.shape[-1])
+            halves.append(both)
+        total = kernels.jm_sums(*halves, self._x)
         return np.sqrt(2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step * total)
-
-    #: Designs per block of the Jm sum (keeps its (block, 1571) arrays in cache).
-    jm_block = 128
-
-    def _vandermonde(self, terms: int) -> np.ndarray:
-        if terms not in self._vander_cache:
-            self._vander_cache[terms] = self._x[None, :] ** np.arange(terms)[:, None]
-        return self._vander_cache[terms]
 
     def _resolve(self, rows: np.ndarray, by_slot, result: dict[str, np.ndarray]) -> None:
         """Warn about unstable designs (inf) and recompute the NaN ones."""
