@@ -8,7 +8,8 @@ evaluations, evaluations per second of optimiser time), ``total_wall_s``,
 of the optimisations computed in this run) and the machine's CPU count.
 Each study also lists its summary rows (``summary``: label, case, index,
 value [SI], change_percent [%]), the headline optima.
-Target for the full profile on a 2-core machine: at most 3 minutes.
+Target for the full profile of the paper's six studies on a 2-core
+machine: at most 3 minutes (``--studies`` adds those beyond the paper).
 
 ``--results-dir results`` keeps the results (and reuses what is already
 cached there, which then is not re-timed). ``--output FILE`` also writes the
@@ -29,7 +30,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from iwmlib.studies import PROFILES, STUDIES, format_summary, run_study, summarise  # noqa: E402
+from iwmlib.studies import PAPER_STUDIES, PROFILES, format_summary, run_study, summarise  # noqa: E402
 
 
 def _cached_keys(results_dir: Path) -> set[str]:
@@ -43,7 +44,11 @@ def main(argv=None) -> int:
     parser.add_argument("--method", choices=("fast", "paper"), default="fast")
     parser.add_argument("--jobs", type=int, default=None, help="parallel workers (default: all CPUs)")
     parser.add_argument("--results-dir", default=None, help="keep results here (default: a fresh temporary directory)")
-    parser.add_argument("--studies", default=",".join(STUDIES), help="comma-separated studies (default: all)")
+    parser.add_argument(
+        "--studies",
+        default=",".join(PAPER_STUDIES),
+        help="comma-separated studies (default: the paper's six; the studies beyond the paper also run if named)",
+    )
     parser.add_argument("--summary", action="store_true", help="also print each study's summary table (to stderr)")
     parser.add_argument("--output", default=None, help="also write the JSON report to this file")
     parser.add_argument("--dask", default=None, help="run on Dask: 'local' or tcp://HOST:PORT")

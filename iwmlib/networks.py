@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
@@ -247,8 +248,56 @@ def rational(tree: Network, values: Mapping[str, object]) -> tuple[np.ndarray, n
     if zeros:
         kept = tuple(ch for ch in tree.children if not (isinstance(ch, Spring) and ch.symbol in zeros))
         tree = kept[0] if len(kept) == 1 else Parallel(*kept)
+    maps = _multilinear_maps(tree)
+    if maps is not None:
+        names, p_map, q_map = maps
+        monomials = np.ones(batch + (1,))
+        for sym in names:
+            v = np.broadcast_to(np.asarray(values[sym], dtype=float), batch)[..., None]
+            monomials = np.concatenate([monomials, monomials * v], axis=-1)
+        return monomials @ p_map, monomials @ q_map
     p, q = _rational(tree, values, batch)
     return poly.cancel_common_s(p, q)
+
+
+@lru_cache(maxsize=256)
+def _multilinear_maps(tree: Network) -> tuple[tuple[str, ...], np.ndarray, np.ndarray] | None:
+    """Fixed matrices from the monomials of the element values to (p, q).
+
+    In a tree whose symbols are all distinct, every coefficient of p and q
+    is a multilinear polynomial in the element values with non-negative
+    integer coefficients (a series or parallel connection multiplies
+    polynomials of disjoint sets of elements), and the powers of s that
+    cancel are the same for all positive values. The polynomial is read
+    off exactly from the tree's values at the corners of {1, 2}^E (small
+    integers, exact in floating point) by inverting the tensor-product
+    interpolation; monomial m (bit e of m set: element e present) maps to
+    the coefficients through row m. None for a tree with a repeated symbol.
+    """
+    names = symbols(tree)
+    if len(names) != len(list(_walk(tree))) or len(names) > 8:
+        return None
+    count = len(names)
+    rows = np.arange(2**count)
+    corners = {sym: 1.0 + ((rows >> e) & 1) for e, sym in enumerate(names)}  # row m: value 2 where bit e is set
+    p, q = poly.cancel_common_s(*_rational(tree, corners, (len(rows),)))
+    inverse = np.array([[2.0, -1.0], [-1.0, 1.0]])  # f(1), f(2) -> constant and linear part
+    maps = []
+    for f in (p, q):
+        coeffs = f.reshape((2,) * count + (f.shape[-1],))  # axis a: element count - 1 - a
+        for axis in range(count):
+            coeffs = np.moveaxis(np.tensordot(inverse, coeffs, axes=([1], [axis])), 0, axis)
+        maps.append(np.ascontiguousarray(coeffs.reshape(2**count, f.shape[-1])))
+    # the map must reproduce the tree at a generic point, else the recursion is used
+    generic = {sym: np.array([1.0 + 0.37 * e + 0.113 * e * e]) for e, sym in enumerate(names)}
+    monomials = np.ones((1, 1))
+    for sym in names:
+        monomials = np.concatenate([monomials, monomials * generic[sym][:, None]], axis=-1)
+    p_ref, q_ref = poly.cancel_common_s(*_rational(tree, generic, (1,)))
+    for ref, m in ((p_ref, maps[0]), (q_ref, maps[1])):
+        if ref.shape[-1] != m.shape[-1] or not np.allclose(monomials @ m, ref, rtol=1e-12, atol=0.0):
+            return None
+    return names, maps[0], maps[1]
 
 
 def _zero_parallel_springs(tree: Network, values: Mapping[str, object]) -> set[str]:

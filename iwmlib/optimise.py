@@ -418,8 +418,10 @@ class _Search:
         self.problem = problem
         model = problem.model()
         self.with_jm_h2 = "Jm_H2" in (problem.objective, *problem.constraints)
+        # a design the float route cannot certify scores as infeasible here; the
+        # reported optimum is re-evaluated exactly (_verify)
         self.evaluator = BatchEvaluator(
-            model, problem.layouts, problem.road, base=problem.base, with_jm_h2=self.with_jm_h2
+            model, problem.layouts, problem.road, base=problem.base, with_jm_h2=self.with_jm_h2, fallback="reject"
         )
         self.names = self.evaluator.parameter_names
         variables = problem.variables

@@ -115,26 +115,10 @@ def routh_stable(den: np.ndarray) -> np.ndarray:
     -----
     The first column of the Routh array must be positive. A pivot that is
     not clearly positive gives False, so a borderline design is sent to the
-    exact path rather than trusted.
+    exact path rather than trusted. Compiled:
+    :func:`iwmlib.indices.kernels.routh_stable`.
     """
-    d = den[..., ::-1] * np.sign(den[..., -1:])  # descending, leading > 0
-    d = d / np.abs(d).max(axis=-1, keepdims=True)
-    n = d.shape[-1] - 1
-    width = n // 2 + 1
-    r0 = np.zeros(d.shape[:-1] + (width,))
-    r1 = np.zeros(d.shape[:-1] + (width,))
-    r0[..., : d[..., 0::2].shape[-1]] = d[..., 0::2]
-    r1[..., : d[..., 1::2].shape[-1]] = d[..., 1::2]
-    ok = r0[..., 0] > 0
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for _ in range(n):
-            pivot = r1[..., 0]
-            ok &= pivot > 1e-14 * np.abs(r0[..., 0])
-            safe = np.where(ok, pivot, 1.0)
-            nxt = np.zeros_like(r0)
-            nxt[..., :-1] = r0[..., 1:] - (r0[..., 0] / safe)[..., None] * r1[..., 1:]
-            r0, r1 = r1, nxt
-    return ok & np.all(np.isfinite(r0), axis=-1)
+    return kernels.routh_stable(np.ascontiguousarray(den, dtype=float))
 
 
 def h2_squared(

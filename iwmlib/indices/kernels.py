@@ -25,7 +25,7 @@ from llvmlite import ir
 from numba import types
 from numba.extending import intrinsic
 
-__all__ = ["jm_sums", "h2_solve"]
+__all__ = ["jm_sums", "h2_solve", "routh_stable"]
 
 #: Floating-point flags of the Jm loop: reassociation and contraction
 #: (fused multiply-add), so the loops over grid points vectorise. No
@@ -400,3 +400,60 @@ def _relative_error(lu, piv, mat, row, col, a, b, y, lam, w0, norm, den_error, n
             s += 2.0 * abs(b[i]) * num_error[2 * m - i] * w0 ** (2 * m - i) / norm / row[m]
         dy += abs(lam[m]) * s
     return dy / abs(y[n - 1]) + den_error[n] * w0**n / norm / abs(a[n])
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def routh_stable(den: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
+    """True where the first column of the Routh array of ``den`` is clearly positive.
+
+    Parameters
+    ----------
+    den : ndarray, shape (N, n+1)
+        Ascending coefficients, leading one non-zero.
+
+    Returns
+    -------
+    ndarray of bool, shape (N,)
+        False also where a pivot is not above 1e-14 times the entry above
+        it (a borderline design, left to the exact test).
+    """
+    count, n1 = den.shape
+    n = n1 - 1
+    width = n // 2 + 1
+    out = np.empty(count, dtype=np.bool_)
+    r0 = np.empty(width)
+    r1 = np.empty(width)
+    for d in range(count):
+        sign = 1.0 if den[d, n] > 0.0 else -1.0
+        big = 0.0
+        for i in range(n1):
+            big = max(big, abs(den[d, i]))
+        for i in range(width):
+            r0[i] = 0.0
+            r1[i] = 0.0
+        for i in range(n1):  # descending coefficients, leading one positive
+            v = den[d, n - i] * sign / big
+            if i % 2 == 0:
+                r0[i // 2] = v
+            else:
+                r1[i // 2] = v
+        ok = r0[0] > 0.0
+        for _ in range(n):
+            if not ok:
+                break
+            pivot = r1[0]
+            ok = pivot > 1e-14 * abs(r0[0])
+            if not ok:
+                break
+            f = r0[0] / pivot
+            for i in range(width - 1):
+                t = r0[i + 1] - f * r1[i + 1]
+                r0[i] = r1[i]
+                r1[i] = t
+            r0[width - 1] = r1[width - 1]
+            r1[width - 1] = 0.0
+        if ok:
+            for i in range(width):
+                ok = ok and math.isfinite(r0[i]) and math.isfinite(r1[i])
+        out[d] = ok
+    return out

@@ -8,7 +8,17 @@ the queries on it), :mod:`~iwmlib.studies.profiles` (budgets),
 (the studies themselves, :func:`run_study`, :func:`load_study`).
 """
 
-from .catalogue import CATALOGUE, STUDIES, Study, load_study, result_path, run_inputs, run_study, summarise
+from .catalogue import (
+    CATALOGUE,
+    PAPER_STUDIES,
+    STUDIES,
+    Study,
+    load_study,
+    result_path,
+    run_inputs,
+    run_study,
+    summarise,
+)
 from .engine import CacheMismatchWarning
 from .profiles import PROFILE_SETTINGS, PROFILES, Profile, Stage
 from .records import (
@@ -34,6 +44,7 @@ __all__ = [
     "PROFILE_SETTINGS",
     "Profile",
     "STUDIES",
+    "PAPER_STUDIES",
     "Stage",
     "Study",
     "best",

@@ -90,7 +90,17 @@ from .records import (
 )
 from .store import read_run, run_key, run_path, write_run
 
-__all__ = ["Study", "CATALOGUE", "STUDIES", "run_inputs", "run_study", "load_study", "result_path", "summarise"]
+__all__ = [
+    "Study",
+    "CATALOGUE",
+    "STUDIES",
+    "PAPER_STUDIES",
+    "run_inputs",
+    "run_study",
+    "load_study",
+    "result_path",
+    "summarise",
+]
 
 
 # --------------------------------------------------------------------------
@@ -491,6 +501,9 @@ class Study:
         options (:func:`run_study`'s ``options``) and fills in their
         defaults; the resolved options enter the run key. None: the study
         takes no options.
+    beyond_paper : bool
+        True for a study the paper does not make (its chapter is in the
+        book's part "Beyond the paper").
     """
 
     name: str
@@ -498,6 +511,7 @@ class Study:
     summary: Callable[[Sequence[Mapping]], list[dict]]
     description: str
     options: Callable[[Mapping, Profile], dict] | None = None
+    beyond_paper: bool = False
 
 
 #: The studies, in dependency order.
@@ -521,17 +535,21 @@ CATALOGUE: dict[str, Study] = {
             _study_fullband,
             summary.summarise_fullband,
             "beyond the paper: the bushes and all parameters for the full-band gap Jm_H2",
+            beyond_paper=True,
         ),
         Study(
             "pareto",
             _study_pareto,
             summary.summarise_pareto,
             "beyond the paper: J1-Jm, J3-Jm and J1-J3 fronts, all parameters and the strut alone",
+            beyond_paper=True,
         ),
     )
 }
 #: Study names, in dependency order.
 STUDIES: tuple[str, ...] = tuple(CATALOGUE)
+#: The studies of the paper itself (Secs. 3-5), in dependency order.
+PAPER_STUDIES: tuple[str, ...] = tuple(name for name, study in CATALOGUE.items() if not study.beyond_paper)
 
 
 def _check_name(name: str) -> None:
