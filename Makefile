@@ -11,7 +11,7 @@ PYTEST_ARGS ?=
 BOOK_CMD    ?= $(BIN)/iwm reproduce --profile full
 PDF_CMD     ?= $(BIN)/python -m iwmlib.book.pdf --profile full
 
-.PHONY: all venv test lint book pdf assets bench bench-studies clean
+.PHONY: all venv test lint book pdf assets bench bench-studies bench-methods clean
 
 all: test book
 
@@ -50,6 +50,11 @@ bench: $(STAMP)
 
 bench-studies: $(STAMP)
 	$(BIN)/python benchmarks/bench_studies.py
+
+# both optimisers at full profile, recorded for the reproducibility page (about an hour)
+bench-methods: $(STAMP)
+	$(BIN)/python benchmarks/bench_studies.py --method fast --output benchmarks/results/studies-full-fast.json
+	$(BIN)/python benchmarks/bench_studies.py --method paper --output benchmarks/results/studies-full-paper.json
 
 clean:
 	rm -rf _build

@@ -30,6 +30,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
+from iwmlib.book.provenance import git_state, package_versions  # noqa: E402
 from iwmlib.studies import PAPER_STUDIES, PROFILES, format_summary, run_study, summarise  # noqa: E402
 
 
@@ -61,6 +62,9 @@ def main(argv=None) -> int:
             "profile": args.profile,
             "method": args.method,
             "cpus": os.cpu_count(),
+            "measured": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+            **git_state(Path(__file__).resolve().parent.parent),
+            "versions": package_versions(),
             "load_average_at_start": list(os.getloadavg()),
             "dask": args.dask,
             "studies": {},

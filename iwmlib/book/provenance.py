@@ -36,7 +36,7 @@ __all__ = [
 ]
 
 #: Distributions whose versions every page states.
-KEY_PACKAGES: tuple[str, ...] = ("numpy", "scipy", "pymoo", "matplotlib", "papermill", "jupyter-book")
+KEY_PACKAGES: tuple[str, ...] = ("numpy", "scipy", "numba", "pymoo", "matplotlib", "papermill", "jupyter-book")
 
 
 def _git(root: Path, *args: str) -> str | None:

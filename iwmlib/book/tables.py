@@ -36,6 +36,7 @@ __all__ = [
     "absorber_text",
     "design_text",
     "results_table",
+    "method_comparison_table",
 ]
 
 #: Text and colour of each provenance tag.
@@ -418,6 +419,55 @@ def knee_table(records: Sequence[Mapping], caption: str = "", note: str = "") ->
         ]
         rows.append([rec["design_set"], rec["front"], f"${INDICES[held].tex}$", *cells, design_text(rec)])
     return Table(header, rows, caption, note, "llllll")
+
+
+def method_comparison_table(reports: Mapping[str, Mapping], caption: str = "", note: str = "") -> Table:
+    """The headline optimum and the wall time of every study, by optimiser.
+
+    Parameters
+    ----------
+    reports : mapping of method name to report
+        JSON reports of ``benchmarks/bench_studies.py`` (one per method,
+        e.g. ``{"fast": ..., "paper": ...}``), each with ``studies``:
+        study name -> ``wall_s`` [s] and ``summary`` rows (label, case,
+        index, value [SI], change_percent [%]).
+
+    Returns
+    -------
+    Table
+        One row per (study, summary label): each method's change of the
+        optimised index [%] and the study's wall time [s] (shown on the
+        study's first row); a dash where a method has no such row.
+    """
+    methods = list(reports)
+    studies: dict[str, None] = {}
+    for report in reports.values():
+        studies.update(dict.fromkeys(report.get("studies", {})))
+    header = ["study", "result", "index"]
+    header += [f"{m}: change [%]" for m in methods] + [f"{m}: wall time [s]" for m in methods]
+    rows = []
+    for study in studies:
+        by_method = {m: reports[m].get("studies", {}).get(study) for m in methods}
+        labels: dict[tuple[str, str], None] = {}
+        for entry in by_method.values():
+            for row in (entry or {}).get("summary", []):
+                labels.setdefault((row["label"], row["index"]), None)
+        if not labels:
+            labels[("(no summary rows)", "")] = None
+        for i, (label, index) in enumerate(labels):
+            cells = []
+            for m in methods:
+                match = [
+                    r for r in (by_method[m] or {}).get("summary", []) if (r["label"], r["index"]) == (label, index)
+                ]
+                cells.append(_fmt_percent(match[0]["change_percent"]) if match else "–")
+            times = [
+                f"{by_method[m]['wall_s']:,.0f}" if (i == 0 and by_method[m]) else ("–" if i == 0 else "")
+                for m in methods
+            ]
+            tex = f"${INDICES[index].tex}$" if index in INDICES else index
+            rows.append([study if i == 0 else "", label, tex, *cells, *times])
+    return Table(header, rows, caption, note, "lll" + "r" * (2 * len(methods)))
 
 
 #: The paper's stated total unsprung mass (Sec. 2.2; an input, not a result) [kg].
