@@ -29,7 +29,7 @@ where ‖ is "in parallel with" and – is "in series with".
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 
@@ -56,6 +56,8 @@ __all__ = [
     "rational",
     "static_stiffness",
     "removable_symbols",
+    "monomials",
+    "monomial_maps",
 ]
 
 
@@ -244,20 +246,67 @@ def rational(tree: Network, values: Mapping[str, object]) -> tuple[np.ndarray, n
     """
     _check_tree(tree)
     batch = np.broadcast_shapes(*(np.shape(values[sym]) for sym in symbols(tree)))
-    zeros = _zero_parallel_springs(tree, values)
-    if zeros:
-        kept = tuple(ch for ch in tree.children if not (isinstance(ch, Spring) and ch.symbol in zeros))
-        tree = kept[0] if len(kept) == 1 else Parallel(*kept)
+    tree = _without(tree, _zero_parallel_springs(tree, values))
     maps = _multilinear_maps(tree)
     if maps is not None:
         names, p_map, q_map = maps
-        monomials = np.ones(batch + (1,))
-        for sym in names:
-            v = np.broadcast_to(np.asarray(values[sym], dtype=float), batch)[..., None]
-            monomials = np.concatenate([monomials, monomials * v], axis=-1)
-        return monomials @ p_map, monomials @ q_map
+        return (m := monomials(names, values, batch)) @ p_map, m @ q_map
     p, q = _rational(tree, values, batch)
     return poly.cancel_common_s(p, q)
+
+
+def monomials(names: Sequence[str], values: Mapping[str, object], batch: tuple = ()) -> np.ndarray:
+    """Products of the element values over every subset of ``names``.
+
+    Parameters
+    ----------
+    names : sequence of str
+        Element symbols.
+    values : mapping of str to float or array
+        Element values [N/m, N s/m, kg].
+    batch : tuple
+        Batch shape the values broadcast to.
+
+    Returns
+    -------
+    ndarray, shape batch + (2 ** len(names),)
+        Entry m is the product of the values of the elements e whose bit
+        2^e is set in m (entry 0 is 1).
+    """
+    out = np.ones(batch + (1,))
+    for sym in names:
+        v = np.broadcast_to(np.asarray(values[sym], dtype=float), batch)[..., None]
+        out = np.concatenate([out, out * v], axis=-1)
+    return out
+
+
+def monomial_maps(tree: Network, zero_springs: frozenset[str] = frozenset()):
+    """Fixed matrices from the :func:`monomials` of the element values to p and q.
+
+    Parameters
+    ----------
+    tree : Network
+        The network.
+    zero_springs : frozenset of str
+        Removable springs (:func:`removable_symbols`) that are 0, i.e. removed.
+
+    Returns
+    -------
+    (names, p_map, q_map) or None
+        ``monomials(names, values) @ p_map`` are the ascending coefficients
+        of p in Y = p/q, exactly as :func:`rational` gives them, for every
+        positive value of the remaining elements ``names``. None for a tree
+        in which a symbol names two elements (not multilinear).
+    """
+    return _multilinear_maps(_without(tree, frozenset(zero_springs)))
+
+
+def _without(tree: Network, zeros) -> Network:
+    """The tree with the parallel springs named in ``zeros`` removed."""
+    if not zeros:
+        return tree
+    kept = tuple(ch for ch in tree.children if not (isinstance(ch, Spring) and ch.symbol in zeros))
+    return kept[0] if len(kept) == 1 else Parallel(*kept)
 
 
 @lru_cache(maxsize=256)
@@ -290,12 +339,10 @@ def _multilinear_maps(tree: Network) -> tuple[tuple[str, ...], np.ndarray, np.nd
         maps.append(np.ascontiguousarray(coeffs.reshape(2**count, f.shape[-1])))
     # the map must reproduce the tree at a generic point, else the recursion is used
     generic = {sym: np.array([1.0 + 0.37 * e + 0.113 * e * e]) for e, sym in enumerate(names)}
-    monomials = np.ones((1, 1))
-    for sym in names:
-        monomials = np.concatenate([monomials, monomials * generic[sym][:, None]], axis=-1)
+    at_generic = monomials(names, generic, (1,))
     p_ref, q_ref = poly.cancel_common_s(*_rational(tree, generic, (1,)))
     for ref, m in ((p_ref, maps[0]), (q_ref, maps[1])):
-        if ref.shape[-1] != m.shape[-1] or not np.allclose(monomials @ m, ref, rtol=1e-12, atol=0.0):
+        if ref.shape[-1] != m.shape[-1] or not np.allclose(at_generic @ m, ref, rtol=1e-12, atol=0.0):
             return None
     return names, maps[0], maps[1]
 

@@ -411,6 +411,12 @@ class _BudgetExhausted(Exception):
     pass
 
 
+#: How the search evaluates a design the float route cannot certify (see
+#: :class:`~iwmlib.indices.BatchEvaluator`): ``"reject"`` scores it as
+#: infeasible; the reported optimum is re-evaluated exactly (:func:`_verify`).
+SEARCH_FALLBACK = "reject"
+
+
 class _Search:
     """Evaluation of points of log10 space, constraint scores and the best candidate."""
 
@@ -418,10 +424,13 @@ class _Search:
         self.problem = problem
         model = problem.model()
         self.with_jm_h2 = "Jm_H2" in (problem.objective, *problem.constraints)
-        # a design the float route cannot certify scores as infeasible here; the
-        # reported optimum is re-evaluated exactly (_verify)
         self.evaluator = BatchEvaluator(
-            model, problem.layouts, problem.road, base=problem.base, with_jm_h2=self.with_jm_h2, fallback="reject"
+            model,
+            problem.layouts,
+            problem.road,
+            base=problem.base,
+            with_jm_h2=self.with_jm_h2,
+            fallback=SEARCH_FALLBACK,
         )
         self.names = self.evaluator.parameter_names
         variables = problem.variables

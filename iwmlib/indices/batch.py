@@ -48,8 +48,8 @@ import numpy as np
 
 from .. import polynomials as poly
 from ..model import Design, LumpedModel, iwm_model
-from ..networks import LAYOUTS, Absorber, Network, rational, symbols
-from ..quantities import SLOTS
+from ..networks import LAYOUTS, Absorber, Network, monomial_maps, monomials, rational, removable_symbols, symbols
+from ..quantities import ELEMENT_RANGE, SLOTS
 from ..road import Road
 from . import kernels
 from .definitions import jm_grid, jm_step
@@ -184,6 +184,21 @@ def h2_squared(
 CONVERGED_RTOL = 1e-11
 
 
+def _pq_weights(p_map: np.ndarray, q_map: np.ndarray) -> np.ndarray:
+    """Weights [Q | P] of u = s Y = s p / q from the maps of p and q (rows: features).
+
+    P = s p; powers of s common to every row of P and Q are cancelled and
+    trailing all-zero columns dropped; both are zero-padded to one length.
+    """
+    P = np.concatenate([np.zeros((p_map.shape[0], 1)), p_map], axis=1)
+    P, Q = poly.cancel_common_s(P, q_map)
+    L = max(P.shape[-1], Q.shape[-1])
+    out = np.zeros((P.shape[0], 2 * L))
+    out[:, : Q.shape[-1]] = Q
+    out[:, L : L + P.shape[-1]] = P
+    return out
+
+
 class BatchEvaluator:
     """Evaluate many designs that share their layouts.
 
@@ -262,6 +277,10 @@ class BatchEvaluator:
         self.parameter_names: tuple[str, ...] = tuple(
             f"{slot}.{sym}" for slot in SLOTS if slot in self.trees for sym in symbols(self.trees[slot])
         )
+        self._removable_columns = np.array(
+            [name.split(".")[1] in removable_symbols(self.trees[name.split(".")[0]]) for name in self.parameter_names],
+            dtype=bool,
+        )
         self._polys = multilinear_transfer_polynomials(self.model)
         self.has_gap = "gap" in self._polys
         omega = jm_grid() if jm_omega is None else np.asarray(jm_omega, dtype=float)
@@ -270,6 +289,8 @@ class BatchEvaluator:
         self._omega_ref = float(max(omega.max(), 1.0))
         self._x = (omega / self._omega_ref) ** 2
         self._tensor_cache: dict[tuple[int, ...], tuple[np.ndarray, dict[str, slice]]] = {}
+        self._weights_cache: dict[tuple, object] = {}
+        self._combined_cache: dict[tuple, tuple[np.ndarray, dict[str, slice]]] = {}
 
     #: Designs evaluated together; bounds the memory of the Jm sum and keeps
     #: the work arrays in cache.
@@ -304,6 +325,8 @@ class BatchEvaluator:
             for col, name in enumerate(self.parameter_names):
                 slot, sym = name.split(".")
                 out.setdefault(slot, {})[sym] = arr[:, col]
+            if self._valid_columns(arr):  # the usual case, checked at once; else the checks below say what is wrong
+                return out, len(arr)
         for slot, vals in out.items():
             checked = Absorber(self.layout_names[slot], self.trees[slot], vals).values  # validates
             out[slot] = {sym: np.atleast_1d(np.asarray(v, dtype=float)) for sym, v in checked.items()}
@@ -316,15 +339,57 @@ class BatchEvaluator:
                 vals[sym] = np.broadcast_to(vals[sym], (count,))
         return out, count
 
-    def _network_polys(self, by_slot, count: int):
-        """u_i = s Y_i(s) = P_i / Q_i per slot, ascending coefficients (N, .)."""
-        PQ = {}
-        for slot in self._polys["slots"]:
-            p, q = rational(self.trees[slot], by_slot[slot]) if slot in by_slot else self.base[slot].rational()
-            P = np.concatenate([np.zeros(p.shape[:-1] + (1,)), p], axis=-1)  # s p
-            P, Q = poly.cancel_common_s(P, np.asarray(q, dtype=float))
-            PQ[slot] = (np.broadcast_to(P, (count, P.shape[-1])), np.broadcast_to(Q, (count, Q.shape[-1])))
-        return PQ
+    def _valid_columns(self, arr: np.ndarray) -> bool:
+        """True if every value of an (N, P) array passes the checks of :class:`~iwmlib.networks.Absorber`."""
+        low, high = ELEMENT_RANGE
+        with np.errstate(invalid="ignore"):
+            inside = (arr >= low) & (arr <= high)
+            return bool(np.all(inside | (self._removable_columns & (arr == 0.0))))
+
+    def _slot_features(self, slot: str, by_slot, count: int) -> tuple[np.ndarray, np.ndarray, tuple]:
+        """Features of one slot's network and the fixed map to its v = [Q, P] coefficients.
+
+        u = s Y(s) = P/Q. For a variable slot whose tree is multilinear the
+        features are the monomials of its element values and the map is
+        fixed (:func:`iwmlib.networks.monomial_maps`, with the powers of s
+        that P = s p and Q share cancelled); for a fixed slot the feature
+        is 1 and the map its coefficients; otherwise (a custom tree with a
+        repeated symbol) the features are the coefficients themselves.
+
+        Returns
+        -------
+        features : ndarray, shape (N, F)
+        weights : ndarray, shape (F, 2 L)
+            Q in the first L columns, P in the last L (zero-padded).
+        key : tuple
+            Identifies ``weights`` (for the cache of combined maps).
+        """
+        if slot not in by_slot:
+            key = (slot, "base")
+            if key not in self._weights_cache:
+                p, q = self.base[slot].rational()
+                self._weights_cache[key] = _pq_weights(np.atleast_2d(p), np.atleast_2d(q))
+            return np.ones((count, 1)), self._weights_cache[key], key
+        values = by_slot[slot]
+        tree = self.trees[slot]
+        zeros = frozenset(sym for sym in removable_symbols(tree) if not values[sym].any())
+        key = (slot, zeros)
+        if key not in self._weights_cache:
+            maps = monomial_maps(tree, zeros)
+            self._weights_cache[key] = None if maps is None else (maps[0], _pq_weights(maps[1], maps[2]))
+        cached = self._weights_cache[key]
+        if cached is not None:
+            names, weights = cached
+            return monomials(names, values, (count,)), weights, key
+        p, q = rational(tree, values)  # a custom tree with a repeated symbol
+        P = np.concatenate([np.zeros((count, 1)), np.broadcast_to(p, (count, p.shape[-1]))], axis=-1)
+        Q = np.broadcast_to(q, (count, q.shape[-1]))
+        P, Q = poly.cancel_common_s(P, Q)
+        L = max(P.shape[-1], Q.shape[-1])
+        features = np.zeros((count, 2 * L))
+        features[:, : Q.shape[-1]] = Q
+        features[:, L : L + P.shape[-1]] = P
+        return features, np.eye(2 * L), (slot, "direct", L)
 
     def _combine_tensor(self, lengths: tuple[int, ...]) -> tuple[np.ndarray, dict[str, slice]]:
         """The fixed trilinear map from the slots' (Q, P) coefficients to D and N.
@@ -374,31 +439,41 @@ class BatchEvaluator:
         ``name + "_error"``: bounds on the rounding error of every
         coefficient, COEFFICIENT_ROUNDING times the sum of the magnitudes
         of the terms that form it."""
-        PQ = self._network_polys(by_slot, count)
-        vectors = []
-        for slot in self._polys["slots"]:
-            P, Q = PQ[slot]
-            length = max(P.shape[-1], Q.shape[-1])
-            v = np.zeros((count, 2, length))
-            v[:, 0, : Q.shape[-1]] = Q
-            v[:, 1, : P.shape[-1]] = P
-            vectors.append(v.reshape(count, -1))
-        outer = vectors[0]
-        for v in vectors[1:]:
-            outer = (outer[:, :, None] * v[:, None, :]).reshape(count, -1)
-        tensor, columns = self._combine_tensor(tuple(v.shape[-1] // 2 for v in vectors))
-        flat = outer @ tensor
+        parts = [self._slot_features(slot, by_slot, count) for slot in self._polys["slots"]]
+        key = tuple(part[2] for part in parts)
+        if key not in self._combined_cache:
+            self._combined_cache[key] = self._combined(tuple(part[1] for part in parts))
+        combined, columns = self._combined_cache[key]
+        outer = parts[0][0]
+        for features, _, _ in parts[1:]:
+            outer = (outer[:, :, None] * features[:, None, :]).reshape(count, -1)
+        flat = outer @ combined
         out = {name: flat[:, cols] for name, cols in columns.items()}
-        for name in list(out):  # drop structurally zero top coefficients
-            c = out[name]
-            while c.shape[-1] > 1 and not c[:, -1].any():
-                c = c[:, :-1]
-            out[name] = c
         if errors:
-            bound = COEFFICIENT_ROUNDING * (np.abs(outer) @ np.abs(tensor))
+            bound = COEFFICIENT_ROUNDING * (np.abs(outer) @ np.abs(combined))
             for name, cols in columns.items():
-                out[name + "_error"] = bound[:, cols][:, : out[name].shape[-1]]
+                out[name + "_error"] = bound[:, cols]
         return out
+
+    def _combined(self, weights: tuple[np.ndarray, ...]) -> tuple[np.ndarray, dict[str, slice]]:
+        """The map from the outer product of the slots' features to every output coefficient.
+
+        The product of the slots' weight matrices (Kronecker) with the
+        trilinear map of :meth:`_combine_tensor`; the columns of each output
+        end at its last coefficient that is not structurally zero.
+        """
+        tensor, columns = self._combine_tensor(tuple(w.shape[-1] // 2 for w in weights))
+        kron = weights[0]
+        for w in weights[1:]:
+            kron = np.kron(kron, w)
+        combined = kron @ tensor
+        trimmed = {}
+        for name, cols in columns.items():
+            stop = cols.stop
+            while stop - cols.start > 1 and not combined[:, stop - 1].any():
+                stop -= 1
+            trimmed[name] = slice(cols.start, stop)
+        return combined, trimmed
 
     def __call__(self, values) -> BatchIndices:
         """Indices of the batch.
