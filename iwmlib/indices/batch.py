@@ -43,6 +43,7 @@ import math
 import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -199,6 +200,42 @@ def _pq_weights(p_map: np.ndarray, q_map: np.ndarray) -> np.ndarray:
     return out
 
 
+@lru_cache(maxsize=64)
+def _combine_tensor(model: LumpedModel, lengths: tuple[int, ...]) -> tuple[np.ndarray, dict[str, slice]]:
+    """The fixed trilinear map from the slots' (Q, P) coefficients to D and N.
+
+    Every output is sum over subsets S of a_S(s) prod_{i in S} P_i(s)
+    prod_{i not in S} Q_i(s), multilinear in the network coefficients.
+    With v_i = [Q_i, P_i] (zero-padded to ``lengths[i]`` each), every
+    output coefficient is a fixed linear function of the outer product
+    v_1 x v_2 x v_3: this returns that matrix (rows: the outer product,
+    flattened; columns: the outputs' coefficients side by side) and the
+    columns of each output.
+    """
+    polys = multilinear_transfer_polynomials(model)
+    slots = polys["slots"]
+    names = ["den", "acceleration", "tyre_force"] + (["gap"] if "gap" in polys else [])
+    spread = sum(L - 1 for L in lengths)
+    columns, at = {}, 0
+    for name in names:
+        width = max(len(c) for c in polys[name]) + spread
+        columns[name] = slice(at, at + width)
+        at += width
+    tensor = np.zeros(tuple(2 * L for L in lengths) + (at,))
+    subsets = {frozenset(s): i for i, s in enumerate(polys["subsets"])}
+    for index in np.ndindex(*tensor.shape[:-1]):
+        which = [i // L for i, L in zip(index, lengths)]
+        shift = sum(i % L for i, L in zip(index, lengths))
+        subset = subsets[frozenset(slot for slot, w in zip(slots, which) if w)]
+        for name in names:
+            coeff = polys[name][subset]
+            start = columns[name].start + shift
+            tensor[index + (slice(start, start + len(coeff)),)] += coeff
+    matrix = tensor.reshape(-1, at)
+    matrix.flags.writeable = False  # shared by every evaluator of the model
+    return matrix, columns
+
+
 class BatchEvaluator:
     """Evaluate many designs that share their layouts.
 
@@ -288,7 +325,6 @@ class BatchEvaluator:
         self._jm_omega = omega
         self._omega_ref = float(max(omega.max(), 1.0))
         self._x = (omega / self._omega_ref) ** 2
-        self._tensor_cache: dict[tuple[int, ...], tuple[np.ndarray, dict[str, slice]]] = {}
         self._weights_cache: dict[tuple, object] = {}
         self._combined_cache: dict[tuple, tuple[np.ndarray, dict[str, slice]]] = {}
 
@@ -392,39 +428,8 @@ class BatchEvaluator:
         return features, np.eye(2 * L), (slot, "direct", L)
 
     def _combine_tensor(self, lengths: tuple[int, ...]) -> tuple[np.ndarray, dict[str, slice]]:
-        """The fixed trilinear map from the slots' (Q, P) coefficients to D and N.
-
-        Every output is sum over subsets S of a_S(s) prod_{i in S} P_i(s)
-        prod_{i not in S} Q_i(s), multilinear in the network coefficients.
-        With v_i = [Q_i, P_i] (zero-padded to ``lengths[i]`` each), every
-        output coefficient is a fixed linear function of the outer product
-        v_1 x v_2 x v_3: this returns that matrix (rows: the outer product,
-        flattened; columns: the outputs' coefficients side by side) and the
-        columns of each output.
-        """
-        if lengths in self._tensor_cache:
-            return self._tensor_cache[lengths]
-        slots = self._polys["slots"]
-        names = ["den", "acceleration", "tyre_force"] + (["gap"] if self.has_gap else [])
-        spread = sum(L - 1 for L in lengths)
-        columns, at = {}, 0
-        for name in names:
-            width = max(len(c) for c in self._polys[name]) + spread
-            columns[name] = slice(at, at + width)
-            at += width
-        tensor = np.zeros(tuple(2 * L for L in lengths) + (at,))
-        subsets = {frozenset(s): i for i, s in enumerate(self._polys["subsets"])}
-        for index in np.ndindex(*tensor.shape[:-1]):
-            which = [i // L for i, L in zip(index, lengths)]
-            shift = sum(i % L for i, L in zip(index, lengths))
-            subset = subsets[frozenset(slot for slot, w in zip(slots, which) if w)]
-            for name in names:
-                coeff = self._polys[name][subset]
-                start = columns[name].start + shift
-                tensor[index + (slice(start, start + len(coeff)),)] += coeff
-        out = (tensor.reshape(-1, at), columns)
-        self._tensor_cache[lengths] = out
-        return out
+        """The fixed trilinear map from the slots' (Q, P) coefficients to D and N (see :func:`_combine_tensor`)."""
+        return _combine_tensor(self.model, lengths)
 
     def polynomials(self, values) -> dict[str, np.ndarray]:
         """Ascending coefficients of D(s) and each output's N(s), shape (N, .).
