@@ -314,6 +314,8 @@ class BatchEvaluator:
         self.parameter_names: tuple[str, ...] = tuple(
             f"{slot}.{sym}" for slot in SLOTS if slot in self.trees for sym in symbols(self.trees[slot])
         )
+        # element trees (springs, dampers, inerters, each symbol once) are checked as one array
+        self._checked_at_once = all(monomial_maps(tree) is not None for tree in self.trees.values())
         self._removable_columns = np.array(
             [name.split(".")[1] in removable_symbols(self.trees[name.split(".")[0]]) for name in self.parameter_names],
             dtype=bool,
@@ -361,7 +363,7 @@ class BatchEvaluator:
             for col, name in enumerate(self.parameter_names):
                 slot, sym = name.split(".")
                 out.setdefault(slot, {})[sym] = arr[:, col]
-            if self._valid_columns(arr):  # the usual case, checked at once; else the checks below say what is wrong
+            if self._checked_at_once and self._valid_columns(arr):  # else the checks below say what is wrong
                 return out, len(arr)
         for slot, vals in out.items():
             checked = Absorber(self.layout_names[slot], self.trees[slot], vals).values  # validates
