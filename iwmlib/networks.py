@@ -25,11 +25,16 @@ the project's, see :data:`LAYOUT_DESCRIPTIONS`):
 I-1 damper; III-1 k‖c‖b; III-2 c–(k‖b) (the paper's Eq. A3); III-3 k–(c‖b);
 III-4 b–(k‖c); III-5 c‖(k–b); III-6 b‖(k–c); III-7 k–c–b; III-8 k‖(c–b),
 where ‖ is "in parallel with" and – is "in series with".
+
+Beyond the layouts, a :class:`Biquadratic` leaf stands for any positive-real
+biquadratic admittance Y(s) = (a2 s^2 + a1 s + a0) / (d2 s^2 + d1 s + d0)
+(layout name ``"biquadratic"``, :func:`biquadratic_absorber`); every layout
+above is one (:func:`layout_biquadratic`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -55,6 +60,14 @@ __all__ = [
     "rational",
     "static_stiffness",
     "removable_symbols",
+    "Biquadratic",
+    "BIQUADRATIC",
+    "BIQUADRATIC_SYMBOLS",
+    "PR_RTOL",
+    "layout_tree",
+    "is_positive_real_biquadratic",
+    "biquadratic_absorber",
+    "layout_biquadratic",
 ]
 
 
@@ -106,7 +119,28 @@ class Parallel:
         object.__setattr__(self, "children", tuple(children))
 
 
-Network = Spring | Damper | Inerter | Series | Parallel
+#: Layout name of a general biquadratic admittance.
+BIQUADRATIC = "biquadratic"
+#: Coefficient symbols of a :class:`Biquadratic`: numerator a2, a1, a0, then denominator d2, d1, d0.
+BIQUADRATIC_SYMBOLS: tuple[str, ...] = ("a2", "a1", "a0", "d2", "d1", "d0")
+
+
+@dataclass(frozen=True)
+class Biquadratic:
+    """A general biquadratic admittance, one leaf holding six coefficients.
+
+    Y(s) = (a2 s^2 + a1 s + a0) / (d2 s^2 + d1 s + d0) [N s/m]. Only the
+    ratio matters; with the scale d1 = 1 (the optimiser's choice) a2 is an
+    inertance [kg], a1 a damping [N s/m], a0 a stiffness [N/m], d2 a time
+    [s] and d0 a rate [1/s]. It must be the whole network of an absorber
+    (not a branch of a series or parallel connection).
+    """
+
+    symbols: tuple = BIQUADRATIC_SYMBOLS
+    kind = "biquadratic"
+
+
+Network = Spring | Damper | Inerter | Series | Parallel | Biquadratic
 _ELEMENTS = (Spring, Damper, Inerter)
 
 k, c, b = Spring(), Damper(), Inerter()
@@ -143,18 +177,24 @@ LAYOUT_DESCRIPTIONS: dict[str, str] = {
 PARALLEL_SPRING_LAYOUTS: frozenset[str] = frozenset({"III-1", "III-8"})
 
 
-def _check_tree(tree: Network) -> None:
+def _check_tree(tree: Network, root: bool = True) -> None:
+    if isinstance(tree, Biquadratic):
+        if not root:
+            raise TypeError("a biquadratic admittance must be the whole network, not a branch of one")
+        if tree.symbols != BIQUADRATIC_SYMBOLS:
+            raise TypeError(f"a biquadratic admittance has the coefficients {', '.join(BIQUADRATIC_SYMBOLS)}")
+        return
     if isinstance(tree, _ELEMENTS):
         return
     if isinstance(tree, (Series, Parallel)):
         for child in tree.children:
-            _check_tree(child)
+            _check_tree(child, root=False)
         return
     raise TypeError(f"not a network element or connection: {tree!r}")
 
 
 def _walk(tree: Network):
-    if isinstance(tree, _ELEMENTS):
+    if isinstance(tree, (*_ELEMENTS, Biquadratic)):
         yield tree
     else:
         for child in tree.children:
@@ -164,6 +204,8 @@ def _walk(tree: Network):
 def symbols(tree: Network) -> tuple[str, ...]:
     """Element symbols of ``tree`` in order of first appearance."""
     _check_tree(tree)
+    if isinstance(tree, Biquadratic):
+        return tree.symbols
     seen: dict[str, None] = {}
     for element in _walk(tree):
         seen.setdefault(element.symbol, None)
@@ -208,6 +250,9 @@ def admittance(tree: Network, values: Mapping[str, object], s: object) -> np.nda
         Y(s), broadcast over ``s`` and the values.
     """
     s = np.asarray(s, dtype=complex)
+    if isinstance(tree, Biquadratic):
+        a2, a1, a0, d2, d1, d0 = (np.asarray(values[sym], dtype=float) for sym in BIQUADRATIC_SYMBOLS)
+        return ((a2 * s + a1) * s + a0) / ((d2 * s + d1) * s + d0)
     if isinstance(tree, Spring):
         return np.asarray(values[tree.symbol]) / s
     if isinstance(tree, Damper):
@@ -263,6 +308,11 @@ def _zero_parallel_springs(tree: Network, values: Mapping[str, object]) -> set[s
 
 
 def _rational(tree: Network, values: Mapping[str, object], batch: tuple) -> tuple[np.ndarray, np.ndarray]:
+    if isinstance(tree, Biquadratic):
+        a2, a1, a0, d2, d1, d0 = (
+            np.broadcast_to(np.asarray(values[sym], dtype=float), batch) for sym in BIQUADRATIC_SYMBOLS
+        )
+        return np.stack([a0, a1, a2], axis=-1), np.stack([d0, d1, d2], axis=-1)
     if isinstance(tree, _ELEMENTS):
         v = np.broadcast_to(np.asarray(values[tree.symbol], dtype=float), batch)[..., None]
         one = np.ones(batch + (1,))
@@ -321,6 +371,11 @@ class Absorber:
 
     def __post_init__(self) -> None:
         _check_tree(self.tree)
+        if self.name == BIQUADRATIC and not isinstance(self.tree, Biquadratic):
+            raise ValueError(f"layout {BIQUADRATIC!r} needs a Biquadratic tree, got {self.tree!r}")
+        if isinstance(self.tree, Biquadratic):
+            object.__setattr__(self, "values", _validated_biquadratic(self.values))
+            return
         if self.name in LAYOUTS and self.tree != LAYOUTS[self.name]:
             raise ValueError(
                 f"the tree given does not have the topology of layout {self.name} ({LAYOUT_DESCRIPTIONS[self.name]})"
@@ -341,12 +396,25 @@ class Absorber:
         return any(np.ndim(v) > 0 for v in self.values.values())
 
     def spec(self) -> str:
-        """Compact text form ``LAYOUT:k=...,c=...`` (scalar values only)."""
+        """Compact text form ``LAYOUT:k=...,c=...`` (scalar values only).
+
+        A biquadratic admittance is ``biquadratic:num=a2/a1/a0,den=d2/d1/d0``.
+        """
+        if isinstance(self.tree, Biquadratic):
+            v = [f"{float(self.values[sym]):.6g}" for sym in BIQUADRATIC_SYMBOLS]
+            return f"{BIQUADRATIC}:num={'/'.join(v[:3])},den={'/'.join(v[3:])}"
         body = ",".join(f"{sym}={float(v):.6g}" for sym, v in self.values.items())
         return f"{self.name}:{body}"
 
     def as_record(self) -> dict:
-        """JSON-ready ``{"layout": name, symbol: value, ...}`` (scalar values)."""
+        """JSON-ready ``{"layout": name, symbol: value, ...}`` (scalar values).
+
+        A biquadratic admittance is ``{"layout": "biquadratic", "num": [a2,
+        a1, a0], "den": [d2, d1, d0]}``.
+        """
+        if isinstance(self.tree, Biquadratic):
+            coefficients = [float(self.values[sym]) for sym in BIQUADRATIC_SYMBOLS]
+            return {"layout": BIQUADRATIC, "num": coefficients[:3], "den": coefficients[3:]}
         return {"layout": self.name, **{sym: float(v) for sym, v in self.values.items()}}
 
 
@@ -385,6 +453,156 @@ def _validated_values(name: str, tree: Network, values: Mapping[str, object]) ->
     return checked
 
 
+# --------------------------------------------------------------------------
+# biquadratic admittances
+
+#: Relative tolerance of the positive-real test of a biquadratic, against
+#: a2 d0 + a0 d2 (the layouts lie on the boundary of the positive-real set,
+#: where rounding may put the two sides of the test a few ulps apart).
+PR_RTOL = 1e-9
+
+
+def layout_tree(name: str) -> Network:
+    """Tree of layout ``name``: one of :data:`LAYOUTS`, or ``"biquadratic"`` (a :class:`Biquadratic`)."""
+    if name == BIQUADRATIC:
+        return Biquadratic()
+    try:
+        return LAYOUTS[name]
+    except KeyError:
+        raise ValueError(f"unknown layout {name!r}; known: {', '.join(LAYOUTS)}, {BIQUADRATIC}") from None
+
+
+def is_positive_real_biquadratic(num: object, den: object, rtol: float = PR_RTOL) -> np.ndarray:
+    """Whether (a2 s^2 + a1 s + a0)/(d2 s^2 + d1 s + d0) is positive real.
+
+    With all coefficients finite and >= 0, neither polynomial all zero, the
+    biquadratic is positive real if and only if
+    (sqrt(a2 d0) - sqrt(a0 d2))^2 <= a1 d1 (tested with a relative
+    tolerance ``rtol`` of a2 d0 + a0 d2).
+
+    Parameters
+    ----------
+    num, den : array_like, shape (..., 3)
+        Numerator [a2, a1, a0] and denominator [d2, d1, d0], descending
+        powers of s; leading axes a batch.
+    rtol : float
+        Tolerance of the inequality (relative).
+
+    Returns
+    -------
+    ndarray of bool
+        One verdict per biquadratic of the batch.
+    """
+    num = np.asarray(num, dtype=float)
+    den = np.asarray(den, dtype=float)
+    with np.errstate(invalid="ignore"):
+        finite = np.all(np.isfinite(num), axis=-1) & np.all(np.isfinite(den), axis=-1)
+        signs = np.all(num >= 0.0, axis=-1) & np.all(den >= 0.0, axis=-1)
+        nonzero = np.any(num > 0.0, axis=-1) & np.any(den > 0.0, axis=-1)
+        a2, a1, a0 = np.moveaxis(np.where(np.isfinite(num), np.abs(num), 0.0), -1, 0)
+        d2, d1, d0 = np.moveaxis(np.where(np.isfinite(den), np.abs(den), 0.0), -1, 0)
+        gap = (np.sqrt(a2 * d0) - np.sqrt(a0 * d2)) ** 2 - a1 * d1
+        ok = gap <= rtol * (a2 * d0 + a0 * d2)
+    return finite & signs & nonzero & ok
+
+
+def _validated_biquadratic(values: Mapping[str, object]) -> dict:
+    """Coefficients of a biquadratic absorber, checked (one-line ``ValueError`` otherwise)."""
+    unknown = sorted(set(values) - set(BIQUADRATIC_SYMBOLS))
+    if unknown:
+        raise ValueError(f"a biquadratic admittance has no coefficient {unknown[0]!r} (its coefficients: a2 ... d0)")
+    missing = [sym for sym in BIQUADRATIC_SYMBOLS if sym not in values]
+    if missing:
+        raise ValueError(f"a biquadratic admittance needs a value for {missing[0]!r}")
+    arrays = {}
+    for sym in BIQUADRATIC_SYMBOLS:
+        value = values[sym]
+        if isinstance(value, (str, bytes, bool, np.bool_)):
+            raise ValueError(f"biquadratic coefficient {sym} must be a number, got {value!r}")
+        try:
+            arr = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"biquadratic coefficient {sym} must be a number, got {value!r}") from None
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"biquadratic coefficient {sym} must be finite, got {value!r}")
+        if not np.all(arr >= 0.0):
+            raise ValueError(f"biquadratic coefficient {sym} must be non-negative, got {value!r}")
+        if arr.ndim > 0 and np.any(arr == 0.0) and not np.all(arr == 0.0):
+            raise ValueError(f"biquadratic coefficient {sym} is 0 for some designs of a batch and not for others")
+        arrays[sym] = arr
+    batch = np.broadcast_shapes(*(a.shape for a in arrays.values()))
+    num = np.stack([np.broadcast_to(arrays[sym], batch) for sym in ("a2", "a1", "a0")], axis=-1)
+    den = np.stack([np.broadcast_to(arrays[sym], batch) for sym in ("d2", "d1", "d0")], axis=-1)
+    if not np.all(np.any(num > 0.0, axis=-1)):
+        raise ValueError("the numerator a2 s^2 + a1 s + a0 of a biquadratic admittance is all zero")
+    if not np.all(np.any(den > 0.0, axis=-1)):
+        raise ValueError("the denominator d2 s^2 + d1 s + d0 of a biquadratic admittance is all zero")
+    ok = is_positive_real_biquadratic(num, den)
+    if not np.all(ok):
+        bad = np.flatnonzero(~np.atleast_1d(ok))[0]
+        (a2, a1, a0), (d2, d1, d0) = np.reshape(num, (-1, 3))[bad], np.reshape(den, (-1, 3))[bad]
+        raise ValueError(
+            "biquadratic admittance is not positive real (not a passive network): "
+            f"(sqrt(a2 d0) - sqrt(a0 d2))^2 = {(np.sqrt(a2 * d0) - np.sqrt(a0 * d2)) ** 2:.6g} > a1 d1 = {a1 * d1:.6g}"
+        )
+    return {sym: float(a) if a.ndim == 0 else a for sym, a in arrays.items()}
+
+
+def biquadratic_absorber(num: Sequence[float], den: Sequence[float]) -> Absorber:
+    """A biquadratic admittance Y(s) = (a2 s^2 + a1 s + a0)/(d2 s^2 + d1 s + d0) as an absorber.
+
+    Parameters
+    ----------
+    num : sequence of 3 floats
+        [a2, a1, a0], descending powers of s (SI units; with d1 = 1: a2
+        [kg], a1 [N s/m], a0 [N/m]).
+    den : sequence of 3 floats
+        [d2, d1, d0] (with d1 = 1: d2 [s], d0 [1/s]).
+
+    Raises
+    ------
+    ValueError
+        If a coefficient is negative or not finite, a polynomial is all zero,
+        or Y is not positive real.
+
+    Examples
+    --------
+    >>> biquadratic_absorber([0, 5000, 0], [0, 1, 0]).spec()
+    'biquadratic:num=0/5000/0,den=0/1/0'
+    """
+    for what, coefficients in (("num", num), ("den", den)):
+        if isinstance(coefficients, (str, bytes)) or np.shape(coefficients) != (3,):
+            raise ValueError(f"{what} must be three coefficients [x2, x1, x0], got {coefficients!r}")
+    return Absorber(BIQUADRATIC, Biquadratic(), dict(zip(BIQUADRATIC_SYMBOLS, (*num, *den))))
+
+
+def layout_biquadratic(ab: Absorber) -> tuple[np.ndarray, np.ndarray]:
+    """The biquadratic coefficients of an absorber (exact up to rounding).
+
+    Every named layout has an admittance of degree <= 2; its coefficients
+    come from :func:`rational` (the series/parallel algebra, s factors
+    cancelled), padded to degree 2 (a constant denominator, as of a damper
+    c = c s / s, multiplied by s) and scaled so that d1 = 1 (or d2 = 1 if
+    d1 = 0, as for III-5, whose denominator is b s^2 + k).
+
+    Returns
+    -------
+    num, den : ndarray, shape (..., 3)
+        [a2, a1, a0] and [d2, d1, d0], descending powers of s.
+    """
+    p, q = ab.rational()
+    if p.shape[-1] > 3 or q.shape[-1] > 3:
+        raise ValueError(f"the admittance of {ab.name} is not biquadratic (degree {max(p.shape[-1], q.shape[-1]) - 1})")
+    num = np.zeros(p.shape[:-1] + (3,))
+    den = np.zeros(q.shape[:-1] + (3,))
+    num[..., : p.shape[-1]] = p
+    den[..., : q.shape[-1]] = q
+    if q.shape[-1] == 1 and p.shape[-1] <= 2:  # c / 1 = c s / s, c + b s = (b s^2 + c s) / s: the d1 = 1 scale
+        num, den = np.roll(num, 1, axis=-1), np.roll(den, 1, axis=-1)
+    scale = np.where(den[..., 1] > 0.0, den[..., 1], np.where(den[..., 2] > 0.0, den[..., 2], den[..., 0]))
+    return num[..., ::-1] / scale[..., None], den[..., ::-1] / scale[..., None]
+
+
 def absorber(layout_name: str, **values: object) -> Absorber:
     """A named layout with element values.
 
@@ -400,11 +618,7 @@ def absorber(layout_name: str, **values: object) -> Absorber:
     >>> absorber("III-2", k=2e4, c=3000, b=150).spec()
     'III-2:c=3000,k=20000,b=150'
     """
-    try:
-        tree = LAYOUTS[layout_name]
-    except KeyError:
-        raise ValueError(f"unknown layout {layout_name!r}; known: {', '.join(LAYOUTS)}") from None
-    return Absorber(layout_name, tree, values)
+    return Absorber(layout_name, layout_tree(layout_name), values)
 
 
 def parse_absorber_spec(spec: str) -> Absorber:
@@ -417,6 +631,8 @@ def parse_absorber_spec(spec: str) -> Absorber:
     """
     name, sep, body = spec.strip().partition(":")
     name = name.strip()
+    if name == BIQUADRATIC:
+        return _parse_biquadratic(spec, body)
     if name not in LAYOUTS:
         raise ValueError(f"unknown layout {name!r} in {spec!r}; known: {', '.join(LAYOUTS)}")
     values: dict[str, float] = {}
@@ -431,3 +647,26 @@ def parse_absorber_spec(spec: str) -> Absorber:
         except ValueError:
             raise ValueError(f"value of {sym.strip()!r} in {spec!r} is not a number: {text!r}") from None
     return absorber(name, **values)
+
+
+def _parse_biquadratic(spec: str, body: str) -> Absorber:
+    """``num=a2/a1/a0,den=d2/d1/d0`` of a ``biquadratic:`` spec."""
+    parts: dict[str, list[float]] = {}
+    for item in filter(None, (part.strip() for part in body.split(","))):
+        key, eq, text = item.partition("=")
+        key = key.strip()
+        if not eq or key not in ("num", "den"):
+            raise ValueError(f"expected num=a2/a1/a0,den=d2/d1/d0 in {spec!r}, got {item!r}")
+        if key in parts:
+            raise ValueError(f"{key!r} is given twice in {spec!r}")
+        fields = text.split("/")
+        if len(fields) != 3:
+            raise ValueError(f"{key} needs three coefficients x2/x1/x0 in {spec!r}, got {text!r}")
+        try:
+            parts[key] = [float(f) for f in fields]
+        except ValueError:
+            raise ValueError(f"a coefficient of {key!r} in {spec!r} is not a number: {text!r}") from None
+    for key in ("num", "den"):
+        if key not in parts:
+            raise ValueError(f"{spec!r} needs {key}=x2/x1/x0 (biquadratic:num=a2/a1/a0,den=d2/d1/d0)")
+    return biquadratic_absorber(parts["num"], parts["den"])

@@ -53,7 +53,17 @@ from threadpoolctl import threadpool_limits
 from ._validation import check_positive_finite, check_seed
 from .indices import BatchEvaluator, Indices, evaluate
 from .model import Design, iwm_model
-from .networks import LAYOUTS, PARALLEL_SPRING_LAYOUTS, absorber, symbols
+from .networks import (
+    BIQUADRATIC,
+    LAYOUTS,
+    PARALLEL_SPRING_LAYOUTS,
+    Absorber,
+    absorber,
+    biquadratic_absorber,
+    layout_biquadratic,
+    layout_tree,
+    symbols,
+)
 from .parameters import VehicleParameters
 from .quantities import SLOTS
 from .road import Road
@@ -75,6 +85,10 @@ __all__ = [
     "default_design_indices",
     "design_from_record",
     "start_point_from_record",
+    "BIQUADRATIC_VARIABLES",
+    "BIQUADRATIC_BOUNDS",
+    "biquadratic_values",
+    "biquadratic_start_point",
 ]
 
 #: Indices that can be minimised (Jm_H2: the full-band gap deformation).
@@ -109,6 +123,28 @@ _INFEASIBLE = 1e3
 _FD_STEP = 1e-6  # central differences in log10 space
 _PS_INIT_DELTA = 0.05  # first pattern-search step, fraction of each log10 range
 _SIMPLEX_STEP = 0.05  # Nelder-Mead initial simplex edge [log10]
+
+#: Searched quantities of a biquadratic admittance (layout ``"biquadratic"``),
+#: positive real by construction: the scale is fixed by d1 = 1, and
+#: a1 = (sqrt(a2 d0) - sqrt(a0 d2))^2 + e with the excess e >= 0.
+BIQUADRATIC_VARIABLES: tuple[str, ...] = ("a2", "a0", "d2", "d0", "e")
+#: Search bounds of :data:`BIQUADRATIC_VARIABLES` (searched in log10 space), with d1 = 1:
+#: a2 [kg] (inertance at high frequency), a0 [N/m] (stiffness at low frequency),
+#: d2 [s], d0 [1/s], e [N s/m]. A coefficient that is 0 in a layout (e.g. a2
+#: of k-(c||b), or e of every three-element layout but the damper-like ones)
+#: is approached by its lower bound: no exact zeros are searched (a batch
+#: must share its structural zeros), and a layout optimum converted to a
+#: start point moves by about 1e-7 (relative) in Y(j w) over 0.1-25 Hz. The
+#: upper bounds hold the conversions of every layout over the element
+#: bounds of :class:`Bounds` (a2 = b, a0 = k, d2 = b/c or c/k, d0 = k/c or
+#: c/b, e = 0 or c).
+BIQUADRATIC_BOUNDS: dict[str, tuple[float, float]] = {
+    "a2": (1e-6, 1e7),
+    "a0": (1e-4, 1e10),
+    "d2": (1e-10, 1e4),
+    "d0": (1e-7, 1e8),
+    "e": (1e-4, 1e8),
+}
 
 
 # --------------------------------------------------------------------------
@@ -285,8 +321,8 @@ class Problem:
         for slot, name in self.layouts.items():
             if slot not in SLOTS:
                 raise ValueError(f"unknown absorber location {slot!r}; known: {', '.join(SLOTS)}")
-            if name not in LAYOUTS:
-                raise ValueError(f"unknown layout {name!r} for {slot}; known: {', '.join(LAYOUTS)}")
+            if name not in LAYOUTS and name != BIQUADRATIC:
+                raise ValueError(f"unknown layout {name!r} for {slot}; known: {', '.join(LAYOUTS)}, {BIQUADRATIC}")
         object.__setattr__(self, "layouts", {slot: self.layouts[slot] for slot in SLOTS if slot in self.layouts})
         relaxation = self.relaxation
         if relaxation is not None:
@@ -335,7 +371,7 @@ class Problem:
     @property
     def parameter_names(self) -> tuple[str, ...]:
         """All element values of the variable locations, ``"slot.symbol"``."""
-        return tuple(f"{slot}.{sym}" for slot, name in self.layouts.items() for sym in symbols(LAYOUTS[name]))
+        return tuple(f"{slot}.{sym}" for slot, name in self.layouts.items() for sym in symbols(layout_tree(name)))
 
     @property
     def fixed(self) -> dict[str, float]:
@@ -344,13 +380,36 @@ class Problem:
 
     @property
     def variables(self) -> tuple[str, ...]:
-        """Searched element values, ``"slot.symbol"``."""
+        """Searched element values, ``"slot.symbol"``.
+
+        A biquadratic location has :data:`BIQUADRATIC_VARIABLES` (a2, a0,
+        d2, d0 and the excess e; see :func:`biquadratic_values`).
+        """
         fixed = self.fixed
-        return tuple(name for name in self.parameter_names if name not in fixed)
+        out: list[str] = []
+        for slot, name in self.layouts.items():
+            if name == BIQUADRATIC:
+                out += [f"{slot}.{sym}" for sym in BIQUADRATIC_VARIABLES]
+            else:
+                out += [f"{slot}.{sym}" for sym in symbols(LAYOUTS[name]) if f"{slot}.{sym}" not in fixed]
+        return tuple(out)
+
+    @property
+    def has_biquadratic(self) -> bool:
+        """True if some location has a general biquadratic admittance."""
+        return BIQUADRATIC in self.layouts.values()
 
     def log_bounds(self) -> np.ndarray:
         """(n_vars, 2) array of log10 bounds of :attr:`variables`."""
-        return np.array([self.bounds.log10(name.split(".")[1]) for name in self.variables])
+        out = []
+        for name in self.variables:
+            slot, sym = name.split(".")
+            if self.layouts[slot] == BIQUADRATIC:
+                low, high = BIQUADRATIC_BOUNDS[sym]
+                out.append((math.log10(low), math.log10(high)))
+            else:
+                out.append(self.bounds.log10(sym))
+        return np.array(out)
 
     def model(self):
         """The five-mass IWM model with :attr:`params`."""
@@ -369,6 +428,11 @@ class Problem:
             # only when set, so that the cache keys of the paper's problems are unchanged
             **({"jm_h2_relaxation": self.jm_h2_relaxation} if self.jm_h2_relaxation is not None else {}),
             **({"limit_factors": dict(self.limit_factors)} if self.limit_factors else {}),
+            **(
+                {"biquadratic_bounds": {k: list(v) for k, v in BIQUADRATIC_BOUNDS.items()}}
+                if self.has_biquadratic
+                else {}
+            ),
         }
 
 
@@ -383,8 +447,50 @@ def design_from_record(record: Mapping) -> Design:
     for slot in SLOTS:
         entry = dict(record[slot])
         name = entry.pop("layout")
-        absorbers[slot] = absorber(name, **{sym: float(v) for sym, v in entry.items()})
+        if name == BIQUADRATIC:
+            if set(entry) != {"num", "den"}:
+                raise ValueError(f"a biquadratic {slot} record needs exactly 'num' and 'den', got {sorted(entry)}")
+            absorbers[slot] = biquadratic_absorber([float(v) for v in entry["num"]], [float(v) for v in entry["den"]])
+        else:
+            absorbers[slot] = absorber(name, **{sym: float(v) for sym, v in entry.items()})
     return Design(**absorbers)
+
+
+def biquadratic_values(variables: Mapping[str, object]) -> dict[str, np.ndarray]:
+    """Coefficients a2 ... d0 of the searched quantities a2, a0, d2, d0, e (d1 = 1).
+
+    a1 = (sqrt(a2 d0) - sqrt(a0 d2))^2 + e, so every point of the search
+    space (all quantities >= 0) is a positive-real biquadratic.
+
+    Parameters
+    ----------
+    variables : mapping
+        ``a2`` [kg], ``a0`` [N/m], ``d2`` [s], ``d0`` [1/s], ``e`` [N s/m];
+        scalars or arrays.
+    """
+    a2, a0, d2, d0, e = (np.asarray(variables[sym], dtype=float) for sym in BIQUADRATIC_VARIABLES)
+    a1 = (np.sqrt(a2 * d0) - np.sqrt(a0 * d2)) ** 2 + e
+    return {"a2": a2, "a1": a1, "a0": a0, "d2": d2, "d1": np.ones_like(a1), "d0": d0}
+
+
+def biquadratic_start_point(ab: Absorber, slot: str) -> dict[str, float]:
+    """Start point ``{"slot.a2": ..., ..., "slot.e": ...}`` of a biquadratic search from any absorber.
+
+    The absorber (a layout or a biquadratic) is converted exactly to its
+    coefficients with d1 = 1 (:func:`~iwmlib.networks.layout_biquadratic`);
+    a quantity that is 0 (or outside the bounds) is clipped into
+    :data:`BIQUADRATIC_BOUNDS`. An admittance with d1 = 0 (III-5: a
+    lossless k-b branch, which d1 = 1 reaches only as a limit) gives no
+    start point (an empty dict).
+    """
+    num, den = layout_biquadratic(ab)
+    if not den[1] > 0.0:
+        return {}
+    a2, a1, a0 = num / den[1]
+    d2, _, d0 = den / den[1]
+    e = a1 - (math.sqrt(a2 * d0) - math.sqrt(a0 * d2)) ** 2
+    values = {"a2": a2, "a0": a0, "d2": d2, "d0": d0, "e": e}
+    return {f"{slot}.{sym}": float(np.clip(v, *BIQUADRATIC_BOUNDS[sym])) for sym, v in values.items()}
 
 
 def start_point_from_record(record: Mapping, problem: Problem) -> dict[str, float]:
@@ -395,7 +501,13 @@ def start_point_from_record(record: Mapping, problem: Problem) -> dict[str, floa
     in the rest).
     """
     seed: dict[str, float] = {}
+    for slot, name in problem.layouts.items():  # any absorber converts to a biquadratic start point
+        entry = record.get(slot)
+        if name == BIQUADRATIC and entry:
+            seed.update(biquadratic_start_point(design_from_record({**Design().as_record(), slot: entry})[slot], slot))
     for name in problem.variables:
+        if problem.layouts[name.split(".")[0]] == BIQUADRATIC:
+            continue
         slot, sym = name.split(".")
         entry = record.get(slot) or {}
         if entry.get("layout") == problem.layouts[slot] and sym in entry:
@@ -418,9 +530,8 @@ class _Search:
         self.problem = problem
         model = problem.model()
         self.with_jm_h2 = "Jm_H2" in (problem.objective, *problem.constraints)
-        self.evaluator = BatchEvaluator(
-            model, problem.layouts, problem.road, base=problem.base, with_jm_h2=self.with_jm_h2
-        )
+        layouts = {slot: layout_tree(name) if name == BIQUADRATIC else name for slot, name in problem.layouts.items()}
+        self.evaluator = BatchEvaluator(model, layouts, problem.road, base=problem.base, with_jm_h2=self.with_jm_h2)
         self.names = self.evaluator.parameter_names
         variables = problem.variables
         self.columns = [variables.index(n) if n in variables else -1 for n in self.names]
@@ -448,6 +559,12 @@ class _Search:
         for j, col in enumerate(self.columns):
             if col >= 0:
                 out[:, j] = 10.0 ** X[:, col]
+        variables = self.problem.variables
+        for slot, name in self.problem.layouts.items():
+            if name == BIQUADRATIC:
+                searched = {sym: 10.0 ** X[:, variables.index(f"{slot}.{sym}")] for sym in BIQUADRATIC_VARIABLES}
+                for sym, value in biquadratic_values(searched).items():
+                    out[:, self.names.index(f"{slot}.{sym}")] = value
         return out
 
     def evaluate(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
