@@ -10,7 +10,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "iwmlib"
 #: Layers, lowest first. A module may import modules of its own layer or lower ones only.
 LAYERS: list[set[str]] = [
     {"_validation", "quantities", "polynomials", "cache", "paper"},
-    {"parameters", "road", "networks"},
+    {"parameters", "road", "networks", "synthesis"},
     {"model"},
     {"realisation"},
     {"indices"},
