@@ -89,6 +89,7 @@ __all__ = [
     "BIQUADRATIC_BOUNDS",
     "biquadratic_values",
     "biquadratic_start_point",
+    "biquadratic_at_bounds",
 ]
 
 #: Indices that can be minimised (Jm_H2: the full-band gap deformation).
@@ -471,6 +472,47 @@ def biquadratic_values(variables: Mapping[str, object]) -> dict[str, np.ndarray]
     a2, a0, d2, d0, e = (np.asarray(variables[sym], dtype=float) for sym in BIQUADRATIC_VARIABLES)
     a1 = (np.sqrt(a2 * d0) - np.sqrt(a0 * d2)) ** 2 + e
     return {"a2": a2, "a1": a1, "a0": a0, "d2": d2, "d1": np.ones_like(a1), "d0": d0}
+
+
+def biquadratic_at_bounds(
+    num: Sequence[float], den: Sequence[float], zero: Sequence[str] | None = None, factor: float = 100.0
+) -> tuple[list[float], list[float], list[str]]:
+    """A searched biquadratic with quantities near their lower bound set to exactly 0.
+
+    The search approaches a zero coefficient (or a zero excess e, the
+    boundary of the positive-real set) only down to its lower bound in
+    :data:`BIQUADRATIC_BOUNDS`; this sets quantities below ``factor`` times
+    that bound to 0 and recomputes the coefficients (a positive-real
+    biquadratic still).
+
+    Parameters
+    ----------
+    num, den : sequence of 3 floats
+        [a2, a1, a0] and [d2, d1, d0] with d1 > 0 (scaled to d1 = 1).
+    zero : sequence of str, optional
+        Set only these of :data:`BIQUADRATIC_VARIABLES` to 0 (if below
+        ``factor`` times their bound); all of them by default.
+    factor : float
+        How close to its lower bound a quantity must be.
+
+    Returns
+    -------
+    num, den : list of float
+        The coefficients with those quantities at 0.
+    zeroed : list of str
+        Which of :data:`BIQUADRATIC_VARIABLES` were set to 0.
+    """
+    if not den[1] > 0.0:  # not of the searched form (d1 = 0: III-5)
+        return [float(v) for v in num], [float(v) for v in den], []
+    a2, a1, a0 = np.asarray(num, dtype=float) / den[1]
+    d2, _, d0 = np.asarray(den, dtype=float) / den[1]
+    e = a1 - (math.sqrt(a2 * d0) - math.sqrt(a0 * d2)) ** 2
+    searched = {"a2": a2, "a0": a0, "d2": d2, "d0": d0, "e": max(e, 0.0)}
+    allowed = BIQUADRATIC_VARIABLES if zero is None else zero
+    zeroed = [sym for sym, v in searched.items() if sym in allowed and v <= factor * BIQUADRATIC_BOUNDS[sym][0]]
+    coefficients = biquadratic_values({sym: 0.0 if sym in zeroed else v for sym, v in searched.items()})
+    values = [float(coefficients[sym]) for sym in ("a2", "a1", "a0", "d2", "d1", "d0")]
+    return values[:3], values[3:], zeroed
 
 
 def biquadratic_start_point(ab: Absorber, slot: str) -> dict[str, float]:

@@ -20,6 +20,10 @@ study          what                                                        paper
 ``pareto``     beyond the paper: J1-Jm, J3-Jm, J1-J3 fronts (third index   --
                held) of all parameters and of the strut alone, by the
                epsilon-constraint method
+``passive_bound`` beyond the paper: the best positive-real biquadratic     --
+               admittance at the bushes (Jm), the strut (J1, J3) and all
+               three locations (J1, J3): what any passive network of
+               degree <= 2 can do, against the best three-element layout
 ``sensitivity`` damping and inertance of the best designs varied +-20 %    Sec. 5,
                on a grid, stiffness fixed (options: any one or two         Figs. 6-7
                elements, any span)
@@ -57,20 +61,31 @@ import numpy as np
 from .._validation import check_jobs, check_seed
 from ..indices import BatchEvaluator, evaluate
 from ..model import iwm_model
-from ..networks import LAYOUTS
-from ..optimise import CROSSCHECK_RTOL, METHODS, Problem, algorithm_settings, design_from_record
+from ..networks import BIQUADRATIC, LAYOUTS, biquadratic_absorber, layout_biquadratic
+from ..optimise import (
+    BIQUADRATIC_VARIABLES,
+    CROSSCHECK_RTOL,
+    METHODS,
+    Problem,
+    algorithm_settings,
+    biquadratic_at_bounds,
+    design_from_record,
+)
 from ..parameters import VehicleParameters
 from ..quantities import ELEMENT_NAMES
 from ..road import Road
+from ..synthesis import realise
 from . import summary
 from .cluster import check_dask, dask_from_env
 from .engine import Context, default_record, staged, start_point
 from .profiles import PROFILE_SETTINGS, PROFILES, Profile
 from .records import (
+    BOUND_PROBLEMS,
     BUSHES,
     FULLBAND_H2_HELD,
     FULLBAND_MIN_H2,
     GROUP_ALL,
+    GROUP_BOUND,
     GROUP_DAMPER,
     GROUP_PAIR,
     GROUP_RELAXATION,
@@ -82,6 +97,7 @@ from .records import (
     STAGE_FULL,
     best,
     best_by_pair,
+    bound_layout_record,
     case_label,
     knee,
     nondominated,
@@ -472,6 +488,137 @@ def _study_sensitivity(ctx: Context) -> list[dict]:
     return records
 
 
+# --------------------------------------------------------------------------
+# passive_bound (beyond the paper)
+
+
+def _as_biquadratic(record: Mapping, slots: Sequence[str]):
+    """The design of ``record`` with the absorbers of ``slots`` converted exactly to biquadratics."""
+    design = design_from_record(record)
+    return design.replace(**{slot: biquadratic_absorber(*layout_biquadratic(design[slot])) for slot in slots})
+
+
+def _rescored(record: Mapping, design, indices: Mapping[str, float]) -> dict:
+    """``record`` with another design of the same problem and its (verified) indices."""
+    limits = {i: v for i, v in record["limits"].items() if v is not None}
+    slacks = {i: limit - indices[i] for i, limit in limits.items()}
+    default = record["default"]
+    return {
+        **record,
+        **design.as_record(),
+        **{i: indices[i] for i in ("J1", "J3", "Jm", "Jm_H2")},
+        "slacks": slacks,
+        "active_constraints": [i for i, s in slacks.items() if s <= 1e-4 * limits[i]],
+        "feasible": all(s >= 0.0 for s in slacks.values()),
+        "improvement": {i: 100.0 * (indices[i] / default[i] - 1.0) for i in ("J1", "J3", "Jm", "Jm_H2")},
+        "fallback": None,
+    }
+
+
+def _realisations(record: Mapping, slots: Sequence[str]) -> dict[str, dict]:
+    """Each biquadratic of ``record`` realised as springs, dampers and inerters (or why not)."""
+    out = {}
+    for slot in slots:
+        try:
+            out[slot] = realise(record[slot]["num"], record[slot]["den"]).as_record()
+        except ArithmeticError as exc:
+            out[slot] = {"error": str(exc)}
+    return out
+
+
+def _bound_result(ctx: Context, name: str, record: dict, layout: Mapping) -> dict:
+    """The bound of one problem: the search's optimum, or the exactly converted layout optimum if that is better."""
+    objective, slots, _ = BOUND_PROBLEMS[name]
+    model = iwm_model(ctx.params)
+    converted = _as_biquadratic(layout, slots)
+    as_layout = evaluate(design_from_record(layout), model, ctx.road).as_dict()
+    as_biquadratic = evaluate(converted, model, ctx.road).as_dict()
+    check = max(abs(as_biquadratic[i] / as_layout[i] - 1.0) for i in ("J1", "J3", "Jm"))
+    searched = record[objective] if record["fallback"] is None and record["feasible"] else None
+    out = dict(record)
+    out["bound_source"] = "search"
+    if searched is None or searched > as_biquadratic[objective]:
+        rescored = _rescored(record, converted, as_biquadratic)
+        if rescored["feasible"]:
+            out = {**rescored, "bound_source": "best layout"}
+    bound = out[objective]
+    realised = _snapped(ctx, out, slots, bound)
+    return {
+        **out,
+        "bound": bound,
+        "search_value": searched,
+        "best_layout": layout[objective],
+        "best_layout_case": layout["case"],
+        "best_layout_key": layout.get("key"),
+        "gap_percent": 100.0 * (bound / layout[objective] - 1.0),
+        "layout_check_rel_diff": check,
+        **realised,
+    }
+
+
+#: Largest relative worsening of the bound accepted when coefficients at their search bounds are set to 0.
+SNAP_RTOL = 1e-7
+
+
+def _snapped(ctx: Context, record: Mapping, slots: Sequence[str], bound: float) -> dict:
+    """The realised design: the bound's quantities near their search bounds set to 0 where that keeps it.
+
+    Quantities within a factor 100 of their lower search bound
+    (:func:`~iwmlib.optimise.biquadratic_at_bounds`) are tried at 0 one by
+    one (greedily, location by location): each is kept at 0 if the design
+    then holds every limit and its objective stays within
+    :data:`SNAP_RTOL` of the bound. Zeros remove elements of negligible
+    size from the realisation.
+
+    Returns
+    -------
+    dict
+        ``realised_design`` ({slot: absorber record}), ``realised_value``
+        [SI], ``zeroed`` ({slot: quantities set to 0}) and ``realisation``
+        ({slot: realisation record or {"error": ...}}).
+    """
+    objective = record["objective"]
+    model = iwm_model(ctx.params)
+    limits = {i: v for i, v in record["limits"].items() if v is not None}
+    design = design_from_record(record)
+    value = bound
+    zeroed: dict[str, list[str]] = {slot: [] for slot in slots}
+    for slot in slots:
+        original = record[slot]
+        for sym in BIQUADRATIC_VARIABLES:
+            trial = zeroed[slot] + [sym]
+            num, den, done = biquadratic_at_bounds(original["num"], original["den"], trial)
+            if done != trial:
+                continue
+            candidate = design.replace(**{slot: biquadratic_absorber(num, den)})
+            indices = evaluate(candidate, model, ctx.road).as_dict()
+            if all(indices[i] <= v for i, v in limits.items()) and indices[objective] <= bound * (1.0 + SNAP_RTOL):
+                design, value, zeroed[slot] = candidate, indices[objective], trial
+    chosen = design.as_record()
+    return {
+        "realised_design": {slot: chosen[slot] for slot in slots},
+        "realised_value": value,
+        "zeroed": zeroed,
+        "realisation": _realisations(chosen, slots),
+    }
+
+
+def _study_passive_bound(ctx: Context) -> list[dict]:
+    sources = {study: _dependency(ctx, study) for study in ("bushes", "strut", "all")}
+    tasks, layouts = [], []
+    for name, (objective, slots, study) in BOUND_PROBLEMS.items():
+        layout = bound_layout_record(sources[study], objective, slots)
+        lay = {slot: BIQUADRATIC for slot in slots}
+        problem = ctx.problem(objective, lay)
+        labels = {"case": case_label(lay), "group": GROUP_BOUND, "stage": STAGE_FULL, "problem": name}
+        labels["locations"] = list(slots)
+        points = [start_point(problem, [layout]), start_point(problem, [default_record()])]
+        tasks.append(ctx.task(labels, problem, ctx.profile.budget, points))
+        layouts.append(layout)
+    records = ctx.run(tasks, "biquadratic bounds")
+    return [_bound_result(ctx, name, rec, layout) for name, rec, layout in zip(BOUND_PROBLEMS, records, layouts)]
+
+
 @dataclass(frozen=True)
 class Study:
     """One study of the catalogue.
@@ -527,6 +674,12 @@ CATALOGUE: dict[str, Study] = {
             _study_pareto,
             summary.summarise_pareto,
             "beyond the paper: J1-Jm, J3-Jm and J1-J3 fronts, all parameters and the strut alone",
+        ),
+        Study(
+            "passive_bound",
+            _study_passive_bound,
+            summary.summarise_passive_bound,
+            "beyond the paper: the best positive-real biquadratic admittances against the best layouts",
         ),
     )
 }

@@ -418,3 +418,63 @@ def pareto_front(records: Iterable[Mapping], front: str, design_set: str) -> lis
     mine = [r for r in records if r.get("front") == front and r.get("design_set") == design_set and r["nondominated"]]
     x = PARETO_FRONTS[front][0]
     return sorted(mine, key=lambda r: r[x])
+
+
+# --------------------------------------------------------------------------
+# passive_bound (beyond the paper): the best positive-real biquadratic admittances
+
+__all__ += ["GROUP_BOUND", "BOUND_PROBLEMS", "BoundRecord", "bound_layout_record", "bound_record"]
+
+#: Record group of the ``passive_bound`` study.
+GROUP_BOUND = "passive bound"
+#: Problems of the ``passive_bound`` study: name -> (objective, locations, study of the three-element layouts).
+BOUND_PROBLEMS: dict[str, tuple[str, tuple[str, ...], str]] = {
+    "bushes, Jm": ("Jm", BUSHES, "bushes"),
+    "strut, J1": ("J1", ("strut",), "strut"),
+    "strut, J3": ("J3", ("strut",), "strut"),
+    "all, J1": ("J1", SLOTS, "all"),
+    "all, J3": ("J3", SLOTS, "all"),
+}
+
+
+class BoundRecord(StudyRecord):
+    """A record of the ``passive_bound`` study: every location of ``locations`` a biquadratic admittance.
+
+    The absorbers of ``locations`` are ``{"layout": "biquadratic", "num":
+    [a2, a1, a0], "den": [d2, d1, d0]}`` (Y in N s/m, s in rad/s).
+    """
+
+    problem: str  # a key of BOUND_PROBLEMS
+    locations: list[str]  # the biquadratic locations, in SLOTS order
+    bound: float  # the objective of the best biquadratic design [SI]
+    bound_source: str  # "search" or "best layout" (the layout optimum itself, exactly converted, was better)
+    search_value: float | None  # the objective of the search's own verified optimum [SI]
+    best_layout: float  # the objective of the best three-element layout design of the same problem [SI]
+    best_layout_case: str  # its layouts ("H=III-4, G=III-3, Y=III-3")
+    best_layout_key: str  # cache key of its optimisation
+    gap_percent: float  # 100 (bound / best_layout - 1) [%], never positive
+    layout_check_rel_diff: float  # best layout design evaluated as biquadratics vs as layouts [relative]
+    realised_design: dict[str, dict]  # per location: the realised biquadratic (quantities at bounds -> 0)
+    realised_value: float  # the objective of the realised design [SI], within 1e-7 (relative) of the bound
+    zeroed: dict[str, list[str]]  # per location: the searched quantities (a2, a0, d2, d0, e) set to 0
+    realisation: dict[str, dict]  # per location: network, method, elements, counts, values, max_rel_error (or error)
+
+
+def bound_layout_record(records: Iterable[Mapping], objective: str, locations: Sequence[str]) -> dict:
+    """The best feasible record of ``objective`` whose optimised locations are exactly ``locations``.
+
+    Raises
+    ------
+    ValueError
+        If there is none.
+    """
+    wanted = [slot for slot in SLOTS if slot in locations]
+    return best(records, objective, lambda r: optimised_slots(r) == wanted and r.get("fallback") is None)
+
+
+def bound_record(records: Iterable[Mapping], problem: str) -> dict:
+    """The record of one problem (a key of :data:`BOUND_PROBLEMS`) of the ``passive_bound`` study."""
+    for rec in records:
+        if rec.get("problem") == problem and rec.get("group") == GROUP_BOUND:
+            return dict(rec)
+    raise ValueError(f"no passive_bound record of problem {problem!r}")

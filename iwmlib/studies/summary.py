@@ -202,3 +202,39 @@ def format_summary(rows: Sequence[Mapping]) -> str:
             f"{quantity.display(row['default']):>11.5g} {row['change_percent']:>+8.2f}% {paper:>8}  {row['active']}"
         )
     return "\n".join(lines)
+
+
+# --------------------------------------------------------------------------
+# passive_bound (beyond the paper)
+
+__all__ += ["summarise_passive_bound"]
+
+
+def summarise_passive_bound(records: Sequence[Mapping]) -> list[dict]:
+    """For each problem of ``passive_bound``: the best three-element layout, then the biquadratic bound."""
+    from .records import BOUND_PROBLEMS, bound_record
+
+    rows = []
+    for problem in BOUND_PROBLEMS:
+        try:
+            rec = bound_record(records, problem)
+        except ValueError:
+            continue
+        objective = rec["objective"]
+        default = rec["default"][objective]
+        rows.append(
+            {
+                "label": f"{problem}: best layout",
+                "case": rec["best_layout_case"],
+                "index": objective,
+                "value": rec["best_layout"],
+                "default": default,
+                "change_percent": 100.0 * (rec["best_layout"] / default - 1.0),
+                "paper_percent": None,
+                "active": "-",
+            }
+        )
+        row = summary_row(f"{problem}: PR biquadratic", rec)
+        row["active"] = f"{row['active']}; gap {rec['gap_percent']:+.2f} %"
+        rows.append(row)
+    return rows
