@@ -3,6 +3,7 @@
 Commands::
 
     iwm indices --strut III-2:k=2e4,c=3000,b=150 --json   # one design
+    iwm indices --strut biquadratic:num=600/13/0,den=0.11/1/0.02   # a biquadratic admittance
     iwm optimise bushes --profile full                     # one study
     iwm results                                            # the stored study runs
     iwm export-explorer data.json                          # the live explorer's data
@@ -166,21 +167,23 @@ def _setup_indices(sub: argparse._SubParsersAction) -> None:
         default="I-1:c=5000",
         metavar="SPEC",
         action=_Once,
-        help="strut network H, LAYOUT:k=..,c=..,b=.. (default I-1:c=5000)",
+        help="strut network H, LAYOUT:k=..,c=..,b=.. or a positive-real biquadratic admittance "
+        "biquadratic:num=a2/a1/a0,den=d2/d1/d0, Y = (a2 s^2 + a1 s + a0)/(d2 s^2 + d1 s + d0) [N s/m] "
+        "(default I-1:c=5000)",
     )
     p.add_argument(
         "--stator-bush",
         default="I-1:c=1000",
         metavar="SPEC",
         action=_Once,
-        help="stator bush network G (default I-1:c=1000)",
+        help="stator bush network G, same forms (default I-1:c=1000)",
     )
     p.add_argument(
         "--rotor-bush",
         default="I-1:c=1000",
         metavar="SPEC",
         action=_Once,
-        help="rotor bush network Y (default I-1:c=1000)",
+        help="rotor bush network Y, same forms (default I-1:c=1000)",
     )
     p.add_argument(
         "--method",

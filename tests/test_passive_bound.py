@@ -1,0 +1,329 @@
+"""Positive-real biquadratic admittances: the PR test, the layouts as biquadratics, evaluation, the CLI,
+the optimiser's parametrisation, the realisation as springs, dampers and inerters, and the passive_bound study."""
+
+import numpy as np
+import pytest
+from study_runs import LAYOUTS, quick_run
+
+from iwmlib import Design, evaluate, iwm_model
+from iwmlib.cli import main
+from iwmlib.indices import BatchEvaluator
+from iwmlib.networks import (
+    BIQUADRATIC,
+    Absorber,
+    Biquadratic,
+    Parallel,
+    Spring,
+    absorber,
+    biquadratic_absorber,
+    is_positive_real_biquadratic,
+    layout_biquadratic,
+    parse_absorber_spec,
+    symbols,
+)
+from iwmlib.networks import (
+    LAYOUTS as ALL_LAYOUTS,
+)
+from iwmlib.optimise import (
+    BIQUADRATIC_BOUNDS,
+    BIQUADRATIC_VARIABLES,
+    Problem,
+    biquadratic_at_bounds,
+    biquadratic_start_point,
+    biquadratic_values,
+    design_from_record,
+)
+from iwmlib.studies.records import BOUND_PROBLEMS, bound_layout_record, bound_record
+from iwmlib.synthesis import REALISATION_RTOL, realise
+
+S = 1j * np.logspace(-2, 4, 200)
+RNG_SEED = 20240808
+
+
+def random_values(name, rng, size=None):
+    return {sym: 10.0 ** rng.uniform(-1.0, 5.0, size) for sym in symbols(ALL_LAYOUTS[name])}
+
+
+# --------------------------------------------------------------------------
+# the positive-real test and the layouts
+
+
+@pytest.mark.parametrize("name", list(ALL_LAYOUTS))
+def test_every_layout_is_a_positive_real_biquadratic(name):
+    rng = np.random.default_rng(RNG_SEED)
+    batch = absorber(name, **random_values(name, rng, 500))
+    num, den = layout_biquadratic(batch)
+    assert num.shape == den.shape == (500, 3)
+    assert np.all(is_positive_real_biquadratic(num, den))
+
+
+@pytest.mark.parametrize(
+    "num, den",
+    [
+        ([1, 0, 1], [1, 0, 4]),  # lossless, but poles and zeros do not interlace
+        ([1, 0, 0], [0, 0, 1]),  # Y = s^2: grows faster than an inerter
+        ([0, 0, 1], [1, 0, 0]),  # Y = 1/s^2: a double pole at 0
+        ([1, 0, 4], [1, 1, 1]),  # zeros on the imaginary axis at 2 rad/s, Re Y < 0 near them
+        ([-1, 1, 1], [1, 1, 1]),
+        ([1, 1, 1], [1, -1, 1]),
+        ([0, 0, 0], [1, 1, 1]),
+        ([1, 1, 1], [0, 0, 0]),
+        ([1, np.nan, 1], [1, 1, 1]),
+        ([1, 1, np.inf], [1, 1, 1]),
+    ],
+)
+def test_non_positive_real_biquadratics_are_refused(num, den):
+    assert not is_positive_real_biquadratic(num, den)
+    with pytest.raises(ValueError, match="biquadratic"):
+        biquadratic_absorber(num, den)
+
+
+def test_pr_test_against_the_real_part_on_the_imaginary_axis():
+    rng = np.random.default_rng(RNG_SEED)
+    num, den = 10.0 ** rng.uniform(-2, 2, (2000, 3)), 10.0 ** rng.uniform(-2, 2, (2000, 3))
+    s = 1j * np.logspace(-4, 4, 4001)[:, None]
+    values = (num[:, 0] * s**2 + num[:, 1] * s + num[:, 2]) / (den[:, 0] * s**2 + den[:, 1] * s + den[:, 2])
+    scale = np.abs(values).max(axis=0)
+    negative = (values.real < -1e-6 * scale).any(axis=0)
+    verdict = is_positive_real_biquadratic(num, den)
+    assert not np.any(verdict[negative])
+    clearly = (values.real > 1e-3 * scale).all(axis=0)
+    assert np.all(verdict[clearly])
+    assert 0 < verdict.sum() < len(verdict)
+
+
+def test_layout_conversion_is_exact():
+    k, c, b = 2.0e4, 3.0e3, 150.0
+    expected = {
+        "I-1": ([0, c, 0], [0, 1, 0]),
+        "III-1": ([b, c, k], [0, 1, 0]),
+        "III-2": ([b, 0, k], [b / c, 1, k / c]),
+        "III-3": ([0, k * b / c, k], [b / c, 1, k / c]),
+        "III-4": ([b, b * k / c, 0], [b / c, 1, k / c]),
+        "III-5": ([c, k, c * k / b], [1, 0, k / b]),  # d1 = 0: scaled by d2 = b
+        "III-6": ([b, b * k / c, k], [0, 1, k / c]),
+        "III-7": ([0, c, 0], [c / k, 1, c / b]),
+        "III-8": ([b, k * b / c, k], [b / c, 1, 0]),
+    }
+    for name, (num, den) in expected.items():
+        values = {"k": k, "c": c, "b": b}
+        ab = absorber(name, **{sym: values[sym] for sym in symbols(ALL_LAYOUTS[name])})
+        got_num, got_den = layout_biquadratic(ab)
+        np.testing.assert_allclose(got_num, num, rtol=1e-14, atol=0, err_msg=name)
+        np.testing.assert_allclose(got_den, den, rtol=1e-14, atol=0, err_msg=name)
+        bq = biquadratic_absorber(got_num, got_den)
+        np.testing.assert_allclose(bq.admittance(S), ab.admittance(S), rtol=1e-13)
+
+
+# --------------------------------------------------------------------------
+# the biquadratic absorber everywhere an absorber goes
+
+
+@pytest.mark.parametrize("name", [n for n in ALL_LAYOUTS])
+@pytest.mark.parametrize("slot", ["strut", "rotor_bush"])
+def test_biquadratic_evaluates_as_its_layout(name, slot):
+    rng = np.random.default_rng(RNG_SEED)
+    values = {sym: 10.0 ** rng.uniform(1, 4) for sym in symbols(ALL_LAYOUTS[name])}
+    ab = absorber(name, **values)
+    model = iwm_model()
+    as_layout = evaluate(Design().replace(**{slot: ab}), model)
+    design = Design().replace(**{slot: biquadratic_absorber(*layout_biquadratic(ab))})
+    for method, rtol in (("polynomial", 1e-12), ("state-space", 1e-8)):
+        got = evaluate(design, model, method=method)
+        for index in ("J1", "J3", "Jm", "Jm_H2"):
+            assert getattr(got, index) == pytest.approx(getattr(as_layout, index), rel=rtol), (method, index)
+
+
+def test_batch_evaluator_takes_a_biquadratic_tree():
+    rng = np.random.default_rng(RNG_SEED)
+    batch = absorber("III-4", **random_values("III-4", rng, 40))
+    num, den = layout_biquadratic(batch)
+    by_layout = BatchEvaluator(layouts={"strut": "III-4"})(
+        np.column_stack([batch.values[sym] for sym in symbols(ALL_LAYOUTS["III-4"])])
+    )
+    evaluator = BatchEvaluator(layouts={"strut": Biquadratic()})
+    assert evaluator.parameter_names == tuple(f"strut.{s}" for s in ("a2", "a1", "a0", "d2", "d1", "d0"))
+    by_biquadratic = evaluator(np.column_stack([num, den]))
+    for index in ("J1", "J3", "Jm"):
+        np.testing.assert_allclose(getattr(by_biquadratic, index), getattr(by_layout, index), rtol=1e-11)
+
+
+def test_a_batch_shares_its_zero_coefficients():
+    with pytest.raises(ValueError, match="0 for some designs of a batch"):
+        BatchEvaluator(layouts={"strut": Biquadratic()})(np.array([[1, 1, 1, 1, 1, 1], [0, 1, 1, 1, 1, 1.0]]))
+
+
+def test_record_and_spec_round_trip():
+    ab = biquadratic_absorber([626.6, 12.83, 0.0], [0.1111, 1.0, 0.02047])
+    design = Design(strut=ab)
+    record = design.as_record()
+    assert record["strut"] == {"layout": BIQUADRATIC, "num": [626.6, 12.83, 0.0], "den": [0.1111, 1.0, 0.02047]}
+    assert design_from_record(record).as_record() == record
+    assert parse_absorber_spec(ab.spec()).as_record() == ab.as_record()
+    assert Design(strut=ab.spec())["strut"].as_record() == ab.as_record()
+    with pytest.raises(ValueError, match="exactly 'num' and 'den'"):
+        design_from_record({**record, "strut": {"layout": BIQUADRATIC, "num": [1, 1, 1]}})
+
+
+def test_a_biquadratic_is_the_whole_network():
+    with pytest.raises(TypeError, match="whole network"):
+        Absorber("custom", Parallel(Spring("k"), Biquadratic()), {"k": 1.0})
+
+
+def test_cli_accepts_and_refuses_biquadratics(capsys):
+    spec = "biquadratic:" + "num=626.6/12.83/0,den=0.1111/1/0.02047"
+    assert main(["indices", "--strut", spec, "--json"]) == 0
+    out, _ = capsys.readouterr()
+    layout = main(["indices", "--strut", "III-4:b=626.6,k=115.4,c=5640", "--json"])
+    assert layout == 0
+    assert '"J1"' in out
+    for bad, message in (
+        ("biquadratic:num=1/0/1,den=1/0/4", "not positive real"),
+        ("biquadratic:num=0/0/0,den=1/1/1", "numerator"),
+        ("biquadratic:num=1/1/1,den=0/0/0", "denominator"),
+        ("biquadratic:num=-1/1/1,den=1/1/1", "non-negative"),
+        ("biquadratic:num=1/nan/1,den=1/1/1", "finite"),
+        ("biquadratic:num=1/1,den=1/1/1", "three coefficients"),
+        ("biquadratic:num=1/1/1", "needs den"),
+    ):
+        capsys.readouterr()
+        assert main(["indices", "--rotor-bush", bad]) == 2, bad
+        out, err = capsys.readouterr()
+        assert out == "" and err.count("\n") == 1 and message in err and err.startswith("iwm: error:"), err
+
+
+# --------------------------------------------------------------------------
+# the optimiser's parametrisation
+
+
+def test_search_space_is_positive_real_by_construction():
+    rng = np.random.default_rng(RNG_SEED)
+    lows = np.log10([BIQUADRATIC_BOUNDS[v][0] for v in BIQUADRATIC_VARIABLES])
+    highs = np.log10([BIQUADRATIC_BOUNDS[v][1] for v in BIQUADRATIC_VARIABLES])
+    points = 10.0 ** rng.uniform(lows, highs, (20000, 5))
+    c = biquadratic_values(dict(zip(BIQUADRATIC_VARIABLES, points.T)))
+    num = np.column_stack([c["a2"], c["a1"], c["a0"]])
+    den = np.column_stack([c["d2"], c["d1"], c["d0"]])
+    assert np.all(den[:, 1] == 1.0) and np.all(is_positive_real_biquadratic(num, den))
+
+
+def test_problem_with_a_biquadratic_location():
+    problem = Problem("J1", {"strut": BIQUADRATIC})
+    assert problem.variables == tuple(f"strut.{v}" for v in BIQUADRATIC_VARIABLES)
+    assert problem.log_bounds().shape == (5, 2)
+    assert "biquadratic_bounds" in problem.as_dict()
+    assert "biquadratic_bounds" not in Problem("J1", {"strut": "III-4"}).as_dict()
+    with pytest.raises(ValueError, match="unknown layout"):
+        Problem("J1", {"strut": "III-9"})
+
+
+def test_start_point_reproduces_an_interior_biquadratic():
+    ab = biquadratic_absorber([300.0, 3000.0, 50.0], [0.1, 1.0, 10.0])
+    point = biquadratic_start_point(ab, "strut")
+    got = biquadratic_values({v: point[f"strut.{v}"] for v in BIQUADRATIC_VARIABLES})
+    np.testing.assert_allclose([got[s] for s in ("a2", "a1", "a0", "d2", "d1", "d0")], [300, 3000, 50, 0.1, 1, 10])
+    assert biquadratic_start_point(absorber("III-5", k=1e4, c=1e3, b=10.0), "strut") == {}  # d1 = 0
+
+
+def test_quantities_at_bounds_go_to_zero():
+    low = {v: BIQUADRATIC_BOUNDS[v][0] for v in BIQUADRATIC_VARIABLES}
+    c = biquadratic_values({**low, "a0": 1e5, "d2": 1e-3, "d0": 50.0})
+    num, den, zeroed = biquadratic_at_bounds([c["a2"], c["a1"], c["a0"]], [c["d2"], c["d1"], c["d0"]])
+    assert zeroed == ["a2", "e"] and num == [0.0, pytest.approx(1e5 * 1e-3), 1e5] and den == [1e-3, 1.0, 50.0]
+
+
+# --------------------------------------------------------------------------
+# realisation
+
+
+@pytest.mark.parametrize("name", list(ALL_LAYOUTS))
+def test_layouts_are_realised_as_themselves(name):
+    rng = np.random.default_rng(RNG_SEED)
+    for _ in range(10):
+        ab = absorber(name, **random_values(name, rng))
+        r = realise(*layout_biquadratic(ab))
+        assert r.element_count == len(symbols(ALL_LAYOUTS[name])) and r.method == "series-parallel"
+        np.testing.assert_allclose(r.admittance(S), ab.admittance(S), rtol=1e-10)
+
+
+def test_general_biquadratics_are_realised():
+    rng = np.random.default_rng(RNG_SEED)
+    counts = []
+    for _ in range(60):
+        a2, a0, d2, d0 = 10.0 ** rng.uniform(-2, 3, 4)
+        for e in (0.0, 10.0 ** rng.uniform(-2, 2)):
+            num = [a2, (np.sqrt(a2 * d0) - np.sqrt(a0 * d2)) ** 2 + e, a0]
+            den = [d2, 1.0, d0]
+            r = realise(num, den)
+            assert r.max_rel_error <= REALISATION_RTOL
+            assert len(set(symbols(r.tree))) == r.element_count == sum(r.counts.values()) <= 9
+            s = 1j * np.logspace(-3, 5, 300)
+            np.testing.assert_allclose(r.admittance(s), np.polyval(num, s) / np.polyval(den, s), rtol=1e-9)
+            counts.append(r.element_count)
+    assert 8 in counts and 9 in counts  # Bott-Duffin: eight for a minimum function, nine with a damper
+
+
+# --------------------------------------------------------------------------
+# the passive_bound study (quick profile)
+
+
+@pytest.fixture(scope="module")
+def bound(tmp_path_factory):
+    results = tmp_path_factory.mktemp("results")
+    records = quick_run("passive_bound", results)
+    sources = {name: quick_run(name, results) for name in ("bushes", "strut", "all")}
+    return results, records, sources
+
+
+def test_bound_records_are_well_formed(bound):
+    _, records, _ = bound
+    assert [rec["problem"] for rec in records] == list(BOUND_PROBLEMS)
+    keys = {"objective", "locations", "bound", "best_layout", "best_layout_case", "gap_percent", "realisation"}
+    keys |= {"bound_source", "search_value", "realised_design", "realised_value", "zeroed", "key", "crosscheck_ok"}
+    for rec in records:
+        assert keys <= set(rec), sorted(keys - set(rec))
+        objective, slots, _ = BOUND_PROBLEMS[rec["problem"]]
+        assert rec["objective"] == objective and rec["locations"] == list(slots)
+        assert rec["bound"] == rec[objective] and rec["feasible"] and rec["fallback"] is None
+        for slot in slots:
+            assert rec[slot]["layout"] == BIQUADRATIC and set(rec[slot]) == {"layout", "num", "den"}
+        assert bound_record(records, rec["problem"])["key"] == rec["key"]
+
+
+def test_bound_holds_the_constraints_and_is_never_worse_than_the_best_layout(bound):
+    _, records, sources = bound
+    model = iwm_model()
+    for rec in records:
+        objective, slots, study = BOUND_PROBLEMS[rec["problem"]]
+        indices = evaluate(design_from_record(rec), model).as_dict()
+        assert indices[objective] == pytest.approx(rec["bound"], rel=1e-12)
+        for name, limit in rec["limits"].items():
+            if limit is not None:
+                assert indices[name] <= limit, (rec["problem"], name)
+        layout = bound_layout_record(sources[study], objective, slots)
+        assert rec["best_layout"] == layout[objective] and rec["best_layout_case"] == layout["case"]
+        # the layout optimum converted exactly is a candidate: never worse, up to the rounding of the conversion
+        assert rec["bound"] <= rec["best_layout"] * (1 + 1e-12) and rec["gap_percent"] <= 1e-10
+        assert rec["layout_check_rel_diff"] < 1e-10
+
+
+def test_bound_realisations_have_the_bound_admittance(bound):
+    _, records, _ = bound
+    for rec in records:
+        assert rec["realised_value"] <= rec["bound"] * (1 + 1e-7)
+        for slot in rec["locations"]:
+            realised = rec["realisation"][slot]
+            assert "error" not in realised, realised
+            coefficients = rec["realised_design"][slot]
+            r = realise(coefficients["num"], coefficients["den"])
+            assert r.as_record() == realised and realised["max_rel_error"] <= REALISATION_RTOL
+            assert realised["elements"] <= 9
+
+
+def test_bound_study_is_cached(bound):
+    results, records, _ = bound
+    again = quick_run("passive_bound", results)
+    assert [{k: v for k, v in r.items() if k != "wall_time_s"} for r in again] == [
+        {k: v for k, v in r.items() if k != "wall_time_s"} for r in records
+    ]
+    assert LAYOUTS == ("I-1", "III-3")
