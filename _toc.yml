@@ -21,6 +21,7 @@ parts:
     chapters:
       - file: book/chapters/10_fullband
       - file: book/chapters/11_pareto
+      - file: book/chapters/12_passive_bound
   - caption: About the results
     chapters:
       - file: book/reproducibility

@@ -32,6 +32,12 @@ EXPECTED = {
     "09_explorer": ["saved state", "Gains and PSDs of the initial design"],
     "11_pareto": ["Trade-off fronts of J1, J3 and Jm", "Knee designs of the fronts"],
     "10_fullband": ["The J_m optima of the paper and the full-band optima", "Gap deformation PSDs", "Beyond the paper"],
+    "12_passive_bound": [
+        "The best positive-real biquadratic admittances",
+        "Coefficients of the bound admittances",
+        "Realisations of the bound admittances",
+        "Magnitude of the admittance of each bound",
+    ],
 }
 
 

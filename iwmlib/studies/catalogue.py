@@ -550,6 +550,7 @@ def _bound_result(ctx: Context, name: str, record: dict, layout: Mapping) -> dic
         "best_layout": layout[objective],
         "best_layout_case": layout["case"],
         "best_layout_key": layout.get("key"),
+        "best_layout_design": {slot: dict(layout[slot]) for slot in slots},
         "gap_percent": 100.0 * (bound / layout[objective] - 1.0),
         "layout_check_rel_diff": check,
         **realised,

@@ -452,6 +452,7 @@ class BoundRecord(StudyRecord):
     best_layout: float  # the objective of the best three-element layout design of the same problem [SI]
     best_layout_case: str  # its layouts ("H=III-4, G=III-3, Y=III-3")
     best_layout_key: str  # cache key of its optimisation
+    best_layout_design: dict[str, AbsorberRecord]  # its absorbers at ``locations``
     gap_percent: float  # 100 (bound / best_layout - 1) [%], never positive beyond rounding (~1e-14 %)
     layout_check_rel_diff: float  # best layout design evaluated as biquadratics vs as layouts [relative]
     realised_design: dict[str, dict]  # per location: the realised biquadratic (quantities at bounds -> 0)
