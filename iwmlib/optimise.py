@@ -146,6 +146,12 @@ BIQUADRATIC_BOUNDS: dict[str, tuple[float, float]] = {
     "d0": (1e-7, 1e8),
     "e": (1e-4, 1e8),
 }
+#: What defines the search of a biquadratic location (part of its problem's cache key): its bounds, and
+#: the fate of designs the float route cannot certify (rejected: see ``_Search``).
+_BIQUADRATIC_SEARCH = {
+    "bounds": {sym: list(pair) for sym, pair in BIQUADRATIC_BOUNDS.items()},
+    "uncertified": "reject",
+}
 
 
 # --------------------------------------------------------------------------
@@ -429,11 +435,7 @@ class Problem:
             # only when set, so that the cache keys of the paper's problems are unchanged
             **({"jm_h2_relaxation": self.jm_h2_relaxation} if self.jm_h2_relaxation is not None else {}),
             **({"limit_factors": dict(self.limit_factors)} if self.limit_factors else {}),
-            **(
-                {"biquadratic_bounds": {k: list(v) for k, v in BIQUADRATIC_BOUNDS.items()}}
-                if self.has_biquadratic
-                else {}
-            ),
+            **({"biquadratic": _BIQUADRATIC_SEARCH} if self.has_biquadratic else {}),
         }
 
 
@@ -573,7 +575,12 @@ class _Search:
         model = problem.model()
         self.with_jm_h2 = "Jm_H2" in (problem.objective, *problem.constraints)
         layouts = {slot: layout_tree(name) if name == BIQUADRATIC else name for slot, name in problem.layouts.items()}
-        self.evaluator = BatchEvaluator(model, layouts, problem.road, base=problem.base, with_jm_h2=self.with_jm_h2)
+        # over the wide biquadratic bounds about a quarter of random designs have a mode the float route cannot
+        # certify; deciding each exactly (~30 ms) would dominate the search, so those are rejected (never feasible)
+        fallback = _BIQUADRATIC_SEARCH["uncertified"] if problem.has_biquadratic else "exact"
+        self.evaluator = BatchEvaluator(
+            model, layouts, problem.road, base=problem.base, with_jm_h2=self.with_jm_h2, fallback=fallback
+        )
         self.names = self.evaluator.parameter_names
         variables = problem.variables
         self.columns = [variables.index(n) if n in variables else -1 for n in self.names]

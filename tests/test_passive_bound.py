@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 from study_runs import LAYOUTS, quick_run
 
+import iwmlib.studies.engine as engine
 from iwmlib import Design, evaluate, iwm_model
 from iwmlib.cli import main
 from iwmlib.indices import BatchEvaluator
@@ -211,8 +212,8 @@ def test_problem_with_a_biquadratic_location():
     problem = Problem("J1", {"strut": BIQUADRATIC})
     assert problem.variables == tuple(f"strut.{v}" for v in BIQUADRATIC_VARIABLES)
     assert problem.log_bounds().shape == (5, 2)
-    assert "biquadratic_bounds" in problem.as_dict()
-    assert "biquadratic_bounds" not in Problem("J1", {"strut": "III-4"}).as_dict()
+    assert problem.as_dict()["biquadratic"]["bounds"]["e"] == list(BIQUADRATIC_BOUNDS["e"])
+    assert "biquadratic" not in Problem("J1", {"strut": "III-4"}).as_dict()  # the layouts' cache keys are unchanged
     with pytest.raises(ValueError, match="unknown layout"):
         Problem("J1", {"strut": "III-9"})
 
@@ -320,8 +321,13 @@ def test_bound_realisations_have_the_bound_admittance(bound):
             assert realised["elements"] <= 9
 
 
-def test_bound_study_is_cached(bound):
+def test_bound_study_is_cached(bound, monkeypatch):
     results, records, _ = bound
+
+    def fail(*args, **kwargs):
+        raise AssertionError("a cached optimisation was recomputed")
+
+    monkeypatch.setattr(engine, "optimise", fail)
     again = quick_run("passive_bound", results)
     assert [{k: v for k, v in r.items() if k != "wall_time_s"} for r in again] == [
         {k: v for k, v in r.items() if k != "wall_time_s"} for r in records
