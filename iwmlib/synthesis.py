@@ -36,9 +36,9 @@ import numpy as np
 import scipy.optimize
 from numpy.polynomial import Polynomial as P
 
-from .networks import Damper, Inerter, Network, Parallel, Series, Spring, admittance, symbols
+from .networks import LAYOUTS, Damper, Inerter, Network, Parallel, Series, Spring, absorber, admittance, symbols
 
-__all__ = ["Realisation", "realise", "REALISATION_RTOL", "CHECK_OMEGA"]
+__all__ = ["Realisation", "realise", "REALISATION_RTOL", "CHECK_OMEGA", "nearest_layout", "BAND_OMEGA"]
 
 #: Largest relative error of a realisation's admittance against Y on :data:`CHECK_OMEGA`.
 REALISATION_RTOL = 1e-9
@@ -408,3 +408,61 @@ def realise(num, den, rtol: float = REALISATION_RTOL) -> Realisation:
 def _flip_start(n: P, d: P, names: _Names) -> Network | None:
     """Synthesis started from the impedance 1/Y = d/n."""
     return _synthesise(d, n, "Z", names)
+
+
+# --------------------------------------------------------------------------
+# the nearest three-element layout
+
+#: Frequencies at which :func:`nearest_layout` compares admittances [rad/s]: 0.1 to 25 Hz.
+BAND_OMEGA = 2 * np.pi * np.logspace(-1, np.log10(25.0), 200)
+
+
+def _layout_values(name: str, a2: float, a1: float, a0: float, d2: float, d0: float) -> dict[str, float]:
+    """Element values of layout ``name`` read from biquadratic coefficients with d1 = 1 (its conversion inverted)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        table = {
+            "I-1": {"c": a1},
+            "III-1": {"k": a0, "c": a1, "b": a2},
+            "III-2": {"c": a0 / d0, "k": a0, "b": a2},
+            "III-3": {"k": a0, "c": a0 / d0, "b": d2 * a0 / d0},
+            "III-4": {"b": a2, "k": d0 * a2 / d2, "c": a2 / d2},
+            "III-6": {"b": a2, "k": a0, "c": a0 / d0},
+            "III-7": {"k": a1 / d2, "c": a1, "b": a1 / d0},
+            "III-8": {"k": a0, "c": a2 / d2, "b": a2},
+        }
+    return {sym: float(v) for sym, v in table.get(name, {}).items()}
+
+
+def nearest_layout(num, den, omega: np.ndarray = BAND_OMEGA) -> dict | None:
+    """The three-element layout whose admittance is closest to Y = num/den over ``omega``.
+
+    Each layout's element values are read off the coefficients (the inverse
+    of :func:`~iwmlib.networks.layout_biquadratic`, with d1 = 1; III-5,
+    whose d1 is 0, is not tried), and the largest relative difference
+    max |Y_layout - Y| / |Y| over ``omega`` measures the distance.
+
+    Parameters
+    ----------
+    num, den : sequence of 3 floats
+        [a2, a1, a0] and [d2, d1, d0], d1 > 0.
+    omega : ndarray
+        Frequencies [rad/s]; 0.1-25 Hz by default.
+
+    Returns
+    -------
+    dict or None
+        ``layout``, ``values`` (SI) and ``max_rel_diff``; None if no layout's values are all positive.
+    """
+    num = np.asarray(num, dtype=float) / den[1]
+    den = np.asarray(den, dtype=float) / den[1]
+    s = 1j * np.asarray(omega, dtype=float)
+    target = np.polyval(num, s) / np.polyval(den, s)
+    best = None
+    for name in LAYOUTS:
+        values = _layout_values(name, num[0], num[1], num[2], den[0], den[2])
+        if not values or not all(np.isfinite(v) and 1e-6 <= v <= 1e12 for v in values.values()):
+            continue
+        diff = float(np.max(np.abs(absorber(name, **values).admittance(s) - target) / np.abs(target)))
+        if best is None or diff < best["max_rel_diff"]:
+            best = {"layout": name, "values": values, "max_rel_diff": diff}
+    return best

@@ -35,7 +35,7 @@ from iwmlib.optimise import (
     design_from_record,
 )
 from iwmlib.studies.records import BOUND_PROBLEMS, bound_layout_record, bound_record
-from iwmlib.synthesis import REALISATION_RTOL, realise
+from iwmlib.synthesis import REALISATION_RTOL, nearest_layout, realise
 
 S = 1j * np.logspace(-2, 4, 200)
 RNG_SEED = 20240808
@@ -247,6 +247,15 @@ def test_layouts_are_realised_as_themselves(name):
         np.testing.assert_allclose(r.admittance(S), ab.admittance(S), rtol=1e-10)
 
 
+@pytest.mark.parametrize("name", [n for n in ALL_LAYOUTS if n != "III-5"])
+def test_nearest_layout_finds_the_layout(name):
+    rng = np.random.default_rng(RNG_SEED)
+    values = {sym: 10.0 ** rng.uniform(0, 4) for sym in symbols(ALL_LAYOUTS[name])}
+    near = nearest_layout(*layout_biquadratic(absorber(name, **values)))
+    assert near["layout"] == name and near["max_rel_diff"] < 1e-12
+    assert near["values"] == pytest.approx(values, rel=1e-12)
+
+
 def test_general_biquadratics_are_realised():
     rng = np.random.default_rng(RNG_SEED)
     counts = []
@@ -317,7 +326,10 @@ def test_bound_realisations_have_the_bound_admittance(bound):
             assert "error" not in realised, realised
             coefficients = rec["realised_design"][slot]
             r = realise(coefficients["num"], coefficients["den"])
-            assert r.as_record() == realised and realised["max_rel_error"] <= REALISATION_RTOL
+            assert r.as_record() == {k: v for k, v in realised.items() if k != "nearest_layout"}
+            assert realised["max_rel_error"] <= REALISATION_RTOL
+            near = realised["nearest_layout"]
+            assert near is None or near["layout"] in ALL_LAYOUTS and near["max_rel_diff"] >= 0
             assert realised["elements"] <= 9
 
 

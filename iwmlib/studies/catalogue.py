@@ -74,7 +74,7 @@ from ..optimise import (
 from ..parameters import VehicleParameters
 from ..quantities import ELEMENT_NAMES
 from ..road import Road
-from ..synthesis import realise
+from ..synthesis import nearest_layout, realise
 from . import summary
 from .cluster import check_dask, dask_from_env
 from .engine import Context, default_record, staged, start_point
@@ -519,10 +519,12 @@ def _realisations(record: Mapping, slots: Sequence[str]) -> dict[str, dict]:
     """Each biquadratic of ``record`` realised as springs, dampers and inerters (or why not)."""
     out = {}
     for slot in slots:
+        num, den = record[slot]["num"], record[slot]["den"]
         try:
-            out[slot] = realise(record[slot]["num"], record[slot]["den"]).as_record()
+            out[slot] = realise(num, den).as_record()
         except ArithmeticError as exc:
             out[slot] = {"error": str(exc)}
+        out[slot]["nearest_layout"] = nearest_layout(num, den) if den[1] > 0 else None
     return out
 
 

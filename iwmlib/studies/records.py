@@ -458,7 +458,8 @@ class BoundRecord(StudyRecord):
     realised_design: dict[str, dict]  # per location: the realised biquadratic (quantities at bounds -> 0)
     realised_value: float  # the objective of the realised design [SI], within 1e-7 (relative) of the bound
     zeroed: dict[str, list[str]]  # per location: the searched quantities (a2, a0, d2, d0, e) set to 0
-    realisation: dict[str, dict]  # per location: network, method, elements, counts, values, max_rel_error (or error)
+    realisation: dict[str, dict]  # per location: network, method, elements, counts, values, max_rel_error (or
+    # error), and nearest_layout: the closest three-element layout (layout, values, max_rel_diff of Y over 0.1-25 Hz)
 
 
 def bound_layout_record(records: Iterable[Mapping], objective: str, locations: Sequence[str]) -> dict:
