@@ -6,7 +6,7 @@ performance of an in-wheel motor system*, Vehicle System Dynamics 62(8), 2024.
 
 from .indices import Indices, default_indices, evaluate, jm_grid
 from .model import Design, LumpedModel, build_model, iwm_model, quarter_car_model, three_mass_model
-from .networks import LAYOUTS, Absorber, absorber, parse_absorber_spec
+from .networks import LAYOUTS, Absorber, absorber, biquadratic_absorber, parse_absorber_spec
 from .parameters import VehicleParameters
 from .quantities import SLOTS
 from .realisation import state_space
@@ -24,6 +24,7 @@ __all__ = [
     "SLOTS",
     "VehicleParameters",
     "absorber",
+    "biquadratic_absorber",
     "build_model",
     "default_indices",
     "evaluate",
