@@ -131,14 +131,15 @@ _SIMPLEX_STEP = 0.05  # Nelder-Mead initial simplex edge [log10]
 BIQUADRATIC_VARIABLES: tuple[str, ...] = ("a2", "a0", "d2", "d0", "e")
 #: Search bounds of :data:`BIQUADRATIC_VARIABLES` (searched in log10 space), with d1 = 1:
 #: a2 [kg] (inertance at high frequency), a0 [N/m] (stiffness at low frequency),
-#: d2 [s], d0 [1/s], e [N s/m]. A coefficient that is 0 in a layout (e.g. a2
-#: of k-(c||b), or e of every three-element layout but the damper-like ones)
-#: is approached by its lower bound: no exact zeros are searched (a batch
-#: must share its structural zeros), and a layout optimum converted to a
-#: start point moves by about 1e-7 (relative) in Y(j w) over 0.1-25 Hz. The
-#: upper bounds hold the conversions of every layout over the element
-#: bounds of :class:`Bounds` (a2 = b, a0 = k, d2 = b/c or c/k, d0 = k/c or
-#: c/b, e = 0 or c).
+#: d2 [s], d0 [1/s], e [N s/m]. A quantity *at* its lower bound is exactly 0:
+#: a coefficient that is 0 in a layout (e.g. a2 of k-(c||b), or e of every
+#: three-element layout but the damper-like ones) is reached exactly, so a
+#: layout optimum converted to a start point (zeros clipped to the bound)
+#: is that layout, feasible wherever the layout was. Just above the bound
+#: the quantity is tiny (it changes Y(j w) by about 1e-7, relative, over
+#: 0.1-25 Hz). The upper bounds hold the conversions of every layout over
+#: the element bounds of :class:`Bounds` (a2 = b, a0 = k, d2 = b/c or c/k,
+#: d0 = k/c or c/b, e = 0 or c).
 BIQUADRATIC_BOUNDS: dict[str, tuple[float, float]] = {
     "a2": (1e-6, 1e7),
     "a0": (1e-4, 1e10),
@@ -151,6 +152,7 @@ BIQUADRATIC_BOUNDS: dict[str, tuple[float, float]] = {
 _BIQUADRATIC_SEARCH = {
     "bounds": {sym: list(pair) for sym, pair in BIQUADRATIC_BOUNDS.items()},
     "uncertified": "reject",
+    "at_lower_bound": 0.0,
 }
 
 
@@ -523,7 +525,8 @@ def biquadratic_start_point(ab: Absorber, slot: str) -> dict[str, float]:
     The absorber (a layout or a biquadratic) is converted exactly to its
     coefficients with d1 = 1 (:func:`~iwmlib.networks.layout_biquadratic`);
     a quantity that is 0 (or outside the bounds) is clipped into
-    :data:`BIQUADRATIC_BOUNDS`. An admittance with d1 = 0 (III-5: a
+    :data:`BIQUADRATIC_BOUNDS` (at the lower bound the search takes it as
+    exactly 0, so a layout converts to itself). An admittance with d1 = 0 (III-5: a
     lossless k-b branch, which d1 = 1 reaches only as a limit) gives no
     start point (an empty dict).
     """
@@ -610,8 +613,11 @@ class _Search:
                 out[:, j] = 10.0 ** X[:, col]
         variables = self.problem.variables
         for slot, name in self.problem.layouts.items():
-            if name == BIQUADRATIC:
-                searched = {sym: 10.0 ** X[:, variables.index(f"{slot}.{sym}")] for sym in BIQUADRATIC_VARIABLES}
+            if name == BIQUADRATIC:  # a quantity at its lower bound is exactly 0 (a face of the PR set)
+                searched = {}
+                for sym in BIQUADRATIC_VARIABLES:
+                    x = X[:, variables.index(f"{slot}.{sym}")]
+                    searched[sym] = np.where(x <= math.log10(BIQUADRATIC_BOUNDS[sym][0]), 0.0, 10.0**x)
                 for sym, value in biquadratic_values(searched).items():
                     out[:, self.names.index(f"{slot}.{sym}")] = value
         return out
@@ -627,9 +633,8 @@ class _Search:
             raise _BudgetExhausted
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)
-            res = self.evaluator(self.element_values(X))
+            values = self._indices(self.element_values(X))
         self.evaluations += len(X)
-        values = {"J1": res.J1, "J3": res.J3, "Jm": res.Jm, "Jm_H2": res.Jm_H2}
         with np.errstate(all="ignore"):
             obj = np.log10(values[self.problem.objective] / self.default[self.problem.objective])
             cons = np.column_stack(
@@ -639,6 +644,32 @@ class _Search:
         cons = np.where(np.isfinite(cons), cons, _INFEASIBLE)
         self._update_best(X, obj, cons)
         return obj, cons
+
+    def _indices(self, values: np.ndarray) -> dict[str, np.ndarray | None]:
+        """Indices of element values (P, len(names)) by the batch evaluator.
+
+        A batch must share its zero coefficients (a structural zero changes
+        the degree of the polynomials), so the rows of a search with
+        biquadratic locations are evaluated in groups of equal zero pattern
+        (the rows at a lower bound of :data:`BIQUADRATIC_BOUNDS`).
+        """
+        if not self.problem.has_biquadratic:
+            res = self.evaluator(values)
+            return {"J1": res.J1, "J3": res.J3, "Jm": res.Jm, "Jm_H2": res.Jm_H2}
+        patterns, group = np.unique(values == 0.0, axis=0, return_inverse=True)
+        out: dict[str, np.ndarray | None] = {}
+        for g in range(len(patterns)):
+            rows = np.flatnonzero(group.ravel() == g)
+            res = self.evaluator(values[rows])
+            for key in ("J1", "J3", "Jm", "Jm_H2"):
+                part = getattr(res, key)
+                if part is None:
+                    out[key] = None
+                    continue
+                if out.get(key) is None:
+                    out[key] = np.empty(len(values))
+                out[key][rows] = part
+        return out
 
     def _update_best(self, X: np.ndarray, obj: np.ndarray, cons: np.ndarray) -> None:
         inside = np.all((X >= self.bounds[:, 0]) & (X <= self.bounds[:, 1]), axis=1)

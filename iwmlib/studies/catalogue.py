@@ -81,6 +81,7 @@ from .engine import Context, default_record, staged, start_point
 from .profiles import PROFILE_SETTINGS, PROFILES, Profile
 from .records import (
     BOUND_PROBLEMS,
+    BOUND_STARTS,
     BUSHES,
     FULLBAND_H2_HELD,
     FULLBAND_MIN_H2,
@@ -98,6 +99,7 @@ from .records import (
     best,
     best_by_pair,
     bound_layout_record,
+    bound_layout_records,
     case_label,
     knee,
     nondominated,
@@ -606,7 +608,19 @@ def _snapped(ctx: Context, record: Mapping, slots: Sequence[str], bound: float) 
     }
 
 
+#: The two searches of each bound: started from the best layouts (and the default), or from the default alone.
+BOUND_SEARCHES: tuple[str, ...] = ("seeded", "free")
+
+
+def _search_value(record: Mapping) -> float:
+    """Objective of a search record's verified optimum (inf if it fell back to the default design)."""
+    ok = record["fallback"] is None and record["feasible"]
+    return record[record["objective"]] if ok else math.inf
+
+
 def _study_passive_bound(ctx: Context) -> list[dict]:
+    """Each bound by two searches: one started from the best layouts, one free (a seeded population tends to stay
+    on the layout's face of the positive-real set); the better verified optimum is the search's result."""
     sources = {study: _dependency(ctx, study) for study in ("bushes", "strut", "all")}
     tasks, layouts = [], []
     for name, (objective, slots, study) in BOUND_PROBLEMS.items():
@@ -615,11 +629,20 @@ def _study_passive_bound(ctx: Context) -> list[dict]:
         problem = ctx.problem(objective, lay)
         labels = {"case": case_label(lay), "group": GROUP_BOUND, "stage": STAGE_FULL, "problem": name}
         labels["locations"] = list(slots)
-        points = [start_point(problem, [layout]), start_point(problem, [default_record()])]
-        tasks.append(ctx.task(labels, problem, ctx.profile.budget, points))
+        seeded = bound_layout_records(sources[study], objective, slots, BOUND_STARTS) + [default_record()]
+        for search, starts in zip(BOUND_SEARCHES, (seeded, [default_record()])):
+            points = [start_point(problem, [rec]) for rec in starts]
+            tasks.append(ctx.task({**labels, "search": search}, problem, ctx.profile.budget, points))
         layouts.append(layout)
     records = ctx.run(tasks, "biquadratic bounds")
-    return [_bound_result(ctx, name, rec, layout) for name, rec, layout in zip(BOUND_PROBLEMS, records, layouts)]
+    out = []
+    for i, (name, layout) in enumerate(zip(BOUND_PROBLEMS, layouts)):
+        pair = records[2 * i : 2 * i + 2]
+        chosen = min(pair, key=_search_value)
+        searches = {rec["search"]: _search_value(rec) for rec in pair}
+        searches = {k: (v if math.isfinite(v) else None) for k, v in searches.items()}
+        out.append({**_bound_result(ctx, name, chosen, layout), "searches": searches})
+    return out
 
 
 @dataclass(frozen=True)

@@ -423,7 +423,11 @@ def pareto_front(records: Iterable[Mapping], front: str, design_set: str) -> lis
 # --------------------------------------------------------------------------
 # passive_bound (beyond the paper): the best positive-real biquadratic admittances
 
-__all__ += ["GROUP_BOUND", "BOUND_PROBLEMS", "BoundRecord", "bound_layout_record", "bound_record"]
+__all__ += ["GROUP_BOUND", "BOUND_PROBLEMS", "BOUND_STARTS", "BoundRecord", "bound_layout_record"]
+__all__ += ["bound_layout_records", "bound_record"]
+
+#: Start points of each bound search: the best layout combinations of the same problem (then the default dampers).
+BOUND_STARTS = 3
 
 #: Record group of the ``passive_bound`` study.
 GROUP_BOUND = "passive bound"
@@ -448,7 +452,9 @@ class BoundRecord(StudyRecord):
     locations: list[str]  # the biquadratic locations, in SLOTS order
     bound: float  # the objective of the best biquadratic design [SI]
     bound_source: str  # "search" or "best layout" (the layout optimum itself, exactly converted, was better)
-    search_value: float | None  # the objective of the search's own verified optimum [SI]
+    search: str  # which search gave the record: "seeded" (from the best layouts) or "free" (from the default)
+    searches: dict[str, float | None]  # the verified optimum of each search [SI] (None: none verified)
+    search_value: float | None  # the objective of the better search's verified optimum [SI]
     best_layout: float  # the objective of the best three-element layout design of the same problem [SI]
     best_layout_case: str  # its layouts ("H=III-4, G=III-3, Y=III-3")
     best_layout_key: str  # cache key of its optimisation
@@ -472,6 +478,23 @@ def bound_layout_record(records: Iterable[Mapping], objective: str, locations: S
     """
     wanted = [slot for slot in SLOTS if slot in locations]
     return best(records, objective, lambda r: optimised_slots(r) == wanted and r.get("fallback") is None)
+
+
+def bound_layout_records(records: Iterable[Mapping], objective: str, locations: Sequence[str], count: int) -> list:
+    """The ``count`` best layout combinations (one record each, best first) of :func:`bound_layout_record`'s kind."""
+    wanted = [slot for slot in SLOTS if slot in locations]
+    mine = [
+        r
+        for r in records
+        if r.get("objective") == objective
+        and r.get("feasible")
+        and r.get("fallback") is None
+        and optimised_slots(r) == wanted
+    ]
+    by_case: dict[str, Mapping] = {}
+    for rec in sorted(mine, key=lambda r: r[objective]):
+        by_case.setdefault(rec["case"], rec)
+    return [dict(rec) for rec in list(by_case.values())[:count]]
 
 
 def bound_record(records: Iterable[Mapping], problem: str) -> dict:
