@@ -398,10 +398,12 @@ class Absorber:
     def spec(self) -> str:
         """Compact text form ``LAYOUT:k=...,c=...`` (scalar values only).
 
-        A biquadratic admittance is ``biquadratic:num=a2/a1/a0,den=d2/d1/d0``.
+        A biquadratic admittance is ``biquadratic:num=a2/a1/a0,den=d2/d1/d0``,
+        its coefficients written exactly (shortest round-trip form): one on
+        the edge of the positive-real set must stay on it when read back.
         """
         if isinstance(self.tree, Biquadratic):
-            v = [f"{float(self.values[sym]):.6g}" for sym in BIQUADRATIC_SYMBOLS]
+            v = [repr(float(self.values[sym])).removesuffix(".0") for sym in BIQUADRATIC_SYMBOLS]
             return f"{BIQUADRATIC}:num={'/'.join(v[:3])},den={'/'.join(v[3:])}"
         body = ",".join(f"{sym}={float(v):.6g}" for sym, v in self.values.items())
         return f"{self.name}:{body}"
