@@ -455,11 +455,16 @@ class BatchEvaluator:
         for features, _, _ in parts[1:]:
             outer = (outer[:, :, None] * features[:, None, :]).reshape(count, -1)
         flat = outer @ combined
-        out = {name: flat[:, cols] for name, cols in columns.items()}
+        out = {}
+        for name, cols in columns.items():
+            c = flat[:, cols]
+            while c.shape[-1] > 1 and not c[:, -1].any():  # zero for every design (a direct slot's padding)
+                c = c[:, :-1]
+            out[name] = c
         if errors:
             bound = COEFFICIENT_ROUNDING * (np.abs(outer) @ np.abs(combined))
             for name, cols in columns.items():
-                out[name + "_error"] = bound[:, cols]
+                out[name + "_error"] = bound[:, cols][:, : out[name].shape[-1]]
         return out
 
     def _combined(self, weights: tuple[np.ndarray, ...]) -> tuple[np.ndarray, dict[str, slice]]:
