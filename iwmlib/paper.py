@@ -15,7 +15,10 @@ compare layouts by topology, not by name.
 
 from __future__ import annotations
 
-__all__ = ["PAPER_RESULTS", "PAPER_DEFAULT"]
+import math
+from collections.abc import Mapping
+
+__all__ = ["PAPER_RESULTS", "PAPER_DEFAULT", "round_significant", "matches_benchmark"]
 
 #: Benchmark indices of the default design, Eq. 7 (printed to 4 significant figures).
 PAPER_DEFAULT: dict[str, float] = {"J1": 1.473, "J3": 928.5, "Jm": 2.265e-6}
@@ -142,3 +145,33 @@ PAPER_RESULTS: dict[str, dict] = {
         "note": "worst case of Y damping and inertance +-20 %",
     },
 }
+
+
+def round_significant(value: float, digits: int) -> float:
+    """``value`` rounded to ``digits`` significant digits (0 stays 0).
+
+    Raises
+    ------
+    ValueError
+        If ``digits`` is not a positive integer or ``value`` is not finite.
+    """
+    if isinstance(digits, bool) or not isinstance(digits, int) or digits < 1:
+        raise ValueError(f"digits must be a positive integer, got {digits!r}")
+    if not math.isfinite(value):
+        raise ValueError(f"cannot round {value!r} to significant digits")
+    if value == 0:
+        return 0.0
+    return round(value, digits - 1 - math.floor(math.log10(abs(value))))
+
+
+def matches_benchmark(indices: Mapping[str, float], digits: int = 2) -> bool:
+    """Whether J1, J3 and Jm [SI] of a default design round to the paper's Eq. 7 at ``digits`` significant digits.
+
+    At two digits the paper's 1.473 m/s^2, 928.5 N and 2.265 um read 1.5,
+    930 and 2.3: a vehicle that passes is one whose default design the
+    paper's printed benchmark does not rule out at that precision.
+    """
+    return all(
+        math.isclose(round_significant(indices[name], digits), round_significant(value, digits), rel_tol=1e-9)
+        for name, value in PAPER_DEFAULT.items()
+    )

@@ -12,13 +12,21 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, fields, replace
 
-from ._validation import check_in_range
+import numpy as np
+
+from ._validation import check_in_range, check_positive_int, check_seed
 from .quantities import MASS_RANGE, STIFFNESS_RANGE
 
 __all__ = [
     "VehicleParameters",
     "TABLE1_PROVENANCE",
     "PARAMETER_DESCRIPTIONS",
+    "RECONSTRUCTED",
+    "UNSPRUNG_MASSES",
+    "UNSPRUNG_TOTALS",
+    "VehicleDraw",
+    "check_span",
+    "draw_vehicles",
 ]
 
 
@@ -139,3 +147,117 @@ PARAMETER_DESCRIPTIONS: dict[str, tuple[str, str]] = {
     "k41": ("wheel bearing stiffness (m1-m31)", "N/m"),
     "k42": ("motor bearing stiffness (m32-m33)", "N/m"),
 }
+
+
+# --------------------------------------------------------------------------
+# vehicles drawn around the reconstructed Table 1 (the ``robustness`` study)
+
+#: The reconstructed fields of Table 1 (those :data:`TABLE1_PROVENANCE` marks ``"reconstructed"``).
+RECONSTRUCTED: tuple[str, ...] = tuple(name for name, source in TABLE1_PROVENANCE.items() if source == "reconstructed")
+#: The four unsprung masses, whose total (130 kg) the paper states.
+UNSPRUNG_MASSES: tuple[str, ...] = ("m1", "m31", "m32", "m33")
+#: Treatments of the stated unsprung total: ``"kept"`` (the drawn masses rescaled to the base total) or
+#: ``"free"`` (the masses drawn independently, their total left to vary).
+UNSPRUNG_TOTALS: tuple[str, ...] = ("kept", "free")
+
+
+@dataclass(frozen=True)
+class VehicleDraw:
+    """One vehicle drawn around a base vehicle.
+
+    Attributes
+    ----------
+    index : int
+        Number of the draw (1, 2, ...; 0 is the base vehicle itself).
+    params : VehicleParameters
+        The drawn vehicle [kg, N/m].
+    factors : dict of str to float
+        Drawn factor of each reconstructed field [-], before the masses
+        were rescaled to the stated total (``"kept"``); 1.0 for the base.
+    """
+
+    index: int
+    params: VehicleParameters
+    factors: dict[str, float]
+
+
+def check_span(span) -> float:
+    """A relative span of the draws, 0 < span < 1 (0.15 = +-15 %).
+
+    Raises
+    ------
+    ValueError
+        If ``span`` is not a number strictly between 0 and 1.
+    """
+    if isinstance(span, bool) or not isinstance(span, (int, float, np.floating)) or not 0.0 < span < 1.0:
+        raise ValueError(f"span must be a number with 0 < span < 1 (0.15 = +-15 %), got {span!r}")
+    return float(span)
+
+
+def draw_vehicles(
+    count: int,
+    span: float = 0.15,
+    seed: int = 0,
+    base: VehicleParameters | None = None,
+    unsprung_total: str = "kept",
+) -> list[VehicleDraw]:
+    """Vehicles with the reconstructed Table 1 values perturbed at random, the stated ones kept.
+
+    Each reconstructed field (:data:`RECONSTRUCTED`) of ``base`` is
+    multiplied by its own factor, drawn log-uniformly (uniformly in
+    ``log f``) on ``[1 - span, 1 + span]``, independently of the others.
+    With ``unsprung_total="kept"`` the four unsprung masses are then
+    rescaled together so that their total stays that of ``base`` (the
+    paper states it: 130 kg), which leaves their ratios perturbed; each mass
+    then lies within ``[(1 - span) / (1 + span), (1 + span) / (1 - span)]``
+    times its base value. With ``"free"`` the total varies with the draw.
+
+    The draws are reproducible: the same ``seed`` and ``span`` give the same
+    vehicles, and the first ``n`` draws do not depend on ``count >= n``.
+
+    Parameters
+    ----------
+    count : int
+        Number of vehicles drawn (>= 1).
+    span : float
+        Relative half-width of the factors, 0 < span < 1 (0.15 = +-15 %).
+    seed : int
+        Seed of the generator (numpy ``default_rng``).
+    base : VehicleParameters, optional
+        Vehicle drawn around (the reconstructed Table 1 by default).
+    unsprung_total : {"kept", "free"}
+        Treatment of the stated unsprung total (:data:`UNSPRUNG_TOTALS`).
+
+    Returns
+    -------
+    list of VehicleDraw
+        Draws number 1 ... ``count``.
+
+    Raises
+    ------
+    ValueError
+        For a count < 1, a span outside (0, 1), a bad seed or an unknown treatment.
+    """
+    count = check_positive_int("count of vehicles", count)
+    span = check_span(span)
+    seed = check_seed(seed)
+    if unsprung_total not in UNSPRUNG_TOTALS:
+        raise ValueError(f"unsprung_total must be one of {', '.join(UNSPRUNG_TOTALS)}, got {unsprung_total!r}")
+    base = base or VehicleParameters()
+    rng = np.random.default_rng(seed)
+    logs = rng.uniform(np.log1p(-span), np.log1p(span), size=(count, len(RECONSTRUCTED)))
+    factors = np.exp(logs)
+    values = np.array([getattr(base, name) for name in RECONSTRUCTED]) * factors
+    if unsprung_total == "kept":
+        masses = np.array([name in UNSPRUNG_MASSES for name in RECONSTRUCTED])
+        fixed = sum(getattr(base, name) for name in UNSPRUNG_MASSES if name not in RECONSTRUCTED)
+        drawn = values[:, masses].sum(axis=1, keepdims=True)
+        values[:, masses] *= (base.unsprung_mass - fixed) / drawn
+    return [
+        VehicleDraw(
+            index=i + 1,
+            params=base.with_overrides({name: float(v) for name, v in zip(RECONSTRUCTED, row)}),
+            factors={name: float(f) for name, f in zip(RECONSTRUCTED, frow)},
+        )
+        for i, (row, frow) in enumerate(zip(values, factors))
+    ]

@@ -23,6 +23,9 @@ study          what                                                        paper
 ``sensitivity`` damping and inertance of the best designs varied +-20 %    Sec. 5,
                on a grid, stiffness fixed (options: any one or two         Figs. 6-7
                elements, any span)
+``robustness`` beyond the paper: the headline optima (damper bushes, best  --
+               bush pair, all parameters for J1 and J3) re-found for
+               vehicles drawn around the reconstructed Table 1
 =============  ==========================================================  ==========
 
 Where a study has many layout combinations (the bush pairs of ``bushes``,
@@ -56,16 +59,17 @@ import numpy as np
 
 from .._validation import check_jobs, check_seed
 from ..indices import BatchEvaluator, evaluate
-from ..model import iwm_model
+from ..model import Design, iwm_model
 from ..networks import LAYOUTS
 from ..optimise import CROSSCHECK_RTOL, METHODS, Problem, algorithm_settings, design_from_record
-from ..parameters import VehicleParameters
+from ..paper import PAPER_DEFAULT, matches_benchmark, round_significant
+from ..parameters import UNSPRUNG_TOTALS, VehicleDraw, VehicleParameters, check_span, draw_vehicles
 from ..quantities import ELEMENT_NAMES
 from ..road import Road
 from . import summary
 from .cluster import check_dask, dask_from_env
 from .engine import Context, default_record, staged, start_point
-from .profiles import PROFILE_SETTINGS, PROFILES, Profile
+from .profiles import PROFILE_SETTINGS, PROFILES, ROBUSTNESS_SETTINGS, Profile
 from .records import (
     BUSHES,
     FULLBAND_H2_HELD,
@@ -74,14 +78,20 @@ from .records import (
     GROUP_DAMPER,
     GROUP_PAIR,
     GROUP_RELAXATION,
+    GROUP_ROBUST_ALL,
+    GROUP_ROBUST_DAMPER,
+    GROUP_ROBUST_PAIR,
     GROUP_SINGLE,
     GROUP_STRUT,
     PARETO_ALL,
     PARETO_FRONTS,
     PARETO_STRUT,
     STAGE_FULL,
+    STAGE_REFINE,
+    STAGE_SCREEN,
     best,
     best_by_pair,
+    best_damper,
     case_label,
     knee,
     nondominated,
@@ -472,6 +482,205 @@ def _study_sensitivity(ctx: Context) -> list[dict]:
     return records
 
 
+# --------------------------------------------------------------------------
+# robustness (beyond the paper): the headline optima for vehicles drawn around the reconstructed Table 1
+
+#: Relative widening of the Eq. 7 rounding windows in the fast pre-filter of candidate draws.
+_EQ7_PREFILTER_RTOL = 1e-4
+#: Candidate draws evaluated per batch while looking for Eq. 7-consistent vehicles.
+_EQ7_CHUNK = 500
+
+
+def _check_robustness_options(options: Mapping, profile: Profile) -> dict:
+    """The robustness study's options, checked and resolved (they enter the run key).
+
+    ``vehicles``: random draws (>= 1); ``consistent``: further draws kept
+    because they reproduce Eq. 7 at two digits (>= 0); ``candidates``: at
+    most this many further draws tried for them (>= 1); ``span``: relative
+    half-width of the log-uniform factors, 0 < span < 1; ``draw_seed``:
+    seed of the draws (>= 0); ``unsprung_total``: ``"kept"`` (the four
+    unsprung masses rescaled to their stated total) or ``"free"``. Defaults
+    from :data:`~iwmlib.studies.profiles.ROBUSTNESS_SETTINGS`.
+    """
+    known = ("vehicles", "consistent", "candidates", "span", "draw_seed", "unsprung_total")
+    unknown = [key for key in options if key not in known]
+    if unknown:
+        raise ValueError(f"unknown option {unknown[0]!r} of study 'robustness'; its options: {', '.join(known)}")
+    settings = ROBUSTNESS_SETTINGS[next(name for name, p in PROFILE_SETTINGS.items() if p is profile)]
+
+    def count(name: str, default: int, low: int) -> int:
+        value = options.get(name)
+        value = default if value is None else value
+        if isinstance(value, bool) or not isinstance(value, int) or value < low:
+            raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
+        return int(value)
+
+    span = options.get("span")
+    total = options.get("unsprung_total", "kept")
+    if total not in UNSPRUNG_TOTALS:
+        raise ValueError(f"unsprung_total must be one of {', '.join(UNSPRUNG_TOTALS)}, got {total!r}")
+    seed = options.get("draw_seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ValueError(f"draw_seed must be a non-negative integer, got {seed!r}")
+    return {
+        "vehicles": count("vehicles", settings.vehicles, 1),
+        "consistent": count("consistent", settings.consistent, 0),
+        "candidates": count("candidates", settings.candidates, 1),
+        "span": check_span(settings.span if span is None else span),
+        "draw_seed": int(seed),
+        "unsprung_total": total,
+    }
+
+
+def _may_match_benchmark(indices: Mapping[str, float]) -> bool:
+    """Whether indices [SI] from a fast route could round to Eq. 7 (each index's window widened a little)."""
+    return all(
+        any(
+            round_significant(indices[name] * (1.0 + e), 2) == round_significant(value, 2)
+            for e in (-_EQ7_PREFILTER_RTOL, 0.0, _EQ7_PREFILTER_RTOL)
+        )
+        for name, value in PAPER_DEFAULT.items()
+    )
+
+
+def _eq7_consistent(params: VehicleParameters, road: Road) -> bool:
+    """Whether the default design of ``params`` reproduces Eq. 7 at two digits (polynomial route)."""
+    return matches_benchmark(evaluate(Design(), iwm_model(params), road).as_dict())
+
+
+def _robustness_vehicles(ctx: Context) -> list[tuple[VehicleDraw, str, bool]]:
+    """(draw, sample, Eq. 7-consistent) of the base vehicle, the random draws and the Eq. 7 draws.
+
+    The Eq. 7 draws continue the random stream after the random draws: each
+    candidate is pre-filtered by the state-space route and confirmed by the
+    polynomial route; at most ``candidates`` are tried.
+    """
+    opts = ctx.options
+    n = opts["vehicles"]
+
+    def stream(count: int) -> list[VehicleDraw]:
+        return draw_vehicles(count, opts["span"], opts["draw_seed"], ctx.params, opts["unsprung_total"])
+
+    base = VehicleDraw(0, ctx.params, {})
+    out = [(base, "nominal", _eq7_consistent(ctx.params, ctx.road))]
+    out += [(d, "random", _eq7_consistent(d.params, ctx.road)) for d in stream(n)]
+    found, tried = 0, 0
+    while found < opts["consistent"] and tried < opts["candidates"]:
+        chunk = min(_EQ7_CHUNK, opts["candidates"] - tried)
+        for draw in stream(n + tried + chunk)[n + tried :]:
+            if found < opts["consistent"] and _may_match_fast(draw.params, ctx.road):
+                if _eq7_consistent(draw.params, ctx.road):
+                    out.append((draw, "eq7", True))
+                    found += 1
+        tried += chunk
+    return out
+
+
+def _may_match_fast(params: VehicleParameters, road: Road) -> bool:
+    """The pre-filter of :func:`_robustness_vehicles`: the state-space route's indices of the default design."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        indices = evaluate(Design(), iwm_model(params), road, method="state-space").as_dict()
+    return _may_match_benchmark(indices)
+
+
+def _robust_labels(ctx: Context, draw: VehicleDraw, sample: str, eq7: bool, headline: str, lay, group, stage) -> dict:
+    return {
+        "case": case_label(lay),
+        "group": group,
+        "stage": stage,
+        "headline": headline,
+        "draw": draw.index,
+        "sample": sample,
+        "eq7_consistent": eq7,
+        "factors": dict(draw.factors),
+        "span": ctx.options["span"],
+        "unsprung_total": ctx.options["unsprung_total"],
+    }
+
+
+def _study_robustness(ctx: Context) -> list[dict]:
+    """Per vehicle: both damper bushes, every bush pair (screened, the best refined), all parameters for J1, J3.
+
+    Every optimisation of a drawn vehicle starts from the base vehicle's
+    optimum of the same layouts (``bushes`` and ``all`` studies); its limits
+    are that vehicle's own default indices. All-parameter designs keep the
+    base vehicle's best layouts for J1 and for J3 (their values are
+    re-optimised, their layouts are not searched again).
+    """
+    settings = ROBUSTNESS_SETTINGS[ctx.profile_name]
+    bushes = _dependency(ctx, "bushes")
+    every = _dependency(ctx, "all")
+    damper_source = best_damper(bushes, BUSHES)
+    pair_sources = best_by_pair(bushes, GROUP_PAIR)
+    all_sources = {objective: best(every, objective=objective) for objective in ("J1", "J3")}
+    default = default_record()
+    pairs = [(g, y) for g in ctx.layouts for y in ctx.layouts if (g, y) != ("I-1", "I-1")]
+    first: list = []
+    screens: dict[int, list[int]] = {}
+    vehicles = _robustness_vehicles(ctx)
+    for draw, sample, eq7 in vehicles:
+
+        def task(headline, objective, lay, group, stage, budget, sources, draw=draw, sample=sample, eq7=eq7):
+            problem = Problem(objective, dict(lay), 0.0, draw.params, ctx.road)
+            labels = _robust_labels(ctx, draw, sample, eq7, headline, lay, group, stage)
+            points = [start_point(problem, [src]) for src in sources]
+            return ctx.task(labels, problem, budget, points)
+
+        lay = {slot: "I-1" for slot in BUSHES}
+        first.append(
+            task(
+                "damper bushes, Jm",
+                "Jm",
+                lay,
+                GROUP_ROBUST_DAMPER,
+                STAGE_FULL,
+                settings.damper,
+                [damper_source, default],
+            )
+        )
+        for objective, source in all_sources.items():
+            lay = {slot: source[slot]["layout"] for slot in ("strut", *BUSHES)}
+            first.append(
+                task(
+                    f"all parameters, {objective}",
+                    objective,
+                    lay,
+                    GROUP_ROBUST_ALL,
+                    STAGE_FULL,
+                    settings.all_parameters,
+                    [source, default],
+                )
+            )
+        screens[draw.index] = []
+        for g, y in pairs:
+            lay = {"stator_bush": g, "rotor_bush": y}
+            screens[draw.index].append(len(first))
+            first.append(
+                task(
+                    "best bush pair, Jm",
+                    "Jm",
+                    lay,
+                    GROUP_ROBUST_PAIR,
+                    STAGE_SCREEN,
+                    settings.pair_screen,
+                    [pair_sources.get((g, y)), default],
+                )
+            )
+    records = ctx.run(first, f"{len(vehicles)} vehicles: damper bushes, all parameters, pair screen")
+    refine = []
+    for mine in screens.values():
+        ranked = sorted((i for i in mine if records[i]["feasible"]), key=lambda i: records[i]["Jm"])
+        for i in ranked[: settings.refine_pairs]:
+            screened = first[i]
+            lay = screened.problem.layouts
+            source = pair_sources.get((lay["stator_bush"], lay["rotor_bush"]))
+            points = [start_point(screened.problem, [records[i]]), start_point(screened.problem, [source])]
+            labels = {**screened.labels, "stage": STAGE_REFINE}
+            refine.append(ctx.task(labels, screened.problem, settings.pair_refine, points))
+    return records + ctx.run(refine, f"{len(vehicles)} vehicles: pair refine")
+
+
 @dataclass(frozen=True)
 class Study:
     """One study of the catalogue.
@@ -527,6 +736,13 @@ CATALOGUE: dict[str, Study] = {
             _study_pareto,
             summary.summarise_pareto,
             "beyond the paper: J1-Jm, J3-Jm and J1-J3 fronts, all parameters and the strut alone",
+        ),
+        Study(
+            "robustness",
+            _study_robustness,
+            summary.summarise_robustness,
+            "beyond the paper: the headline optima re-found for vehicles drawn around the reconstructed Table 1",
+            _check_robustness_options,
         ),
     )
 }

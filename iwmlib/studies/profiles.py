@@ -8,7 +8,7 @@ from ..networks import LAYOUTS
 from ..optimise import Budget
 from .records import STAGE_REFINE, STAGE_SCREEN, STAGE_SHORTLIST
 
-__all__ = ["PROFILES", "PROFILE_SETTINGS", "Profile", "Stage"]
+__all__ = ["PROFILES", "PROFILE_SETTINGS", "Profile", "Stage", "RobustnessSettings", "ROBUSTNESS_SETTINGS"]
 
 #: Profiles: ``quick`` (tests, CI) and ``full`` (the book).
 PROFILES: tuple[str, ...] = ("quick", "full")
@@ -130,5 +130,75 @@ PROFILE_SETTINGS: dict[str, Profile] = {
         relaxations=tuple(round(0.05 * i, 2) for i in range(21)) + (None,),
         grid=21,
         front_points=30,
+    ),
+}
+
+
+# --------------------------------------------------------------------------
+# the ``robustness`` study (beyond the paper)
+
+
+@dataclass(frozen=True)
+class RobustnessSettings:
+    """Vehicle counts and budgets of the ``robustness`` study in one profile.
+
+    Every optimisation of a drawn vehicle starts from the base vehicle's
+    optimum of the same layouts (its ``bushes`` and ``all`` studies), so
+    budgets much smaller than those of the base studies suffice.
+
+    Parameters
+    ----------
+    vehicles : int
+        Random draws (besides the base vehicle).
+    consistent : int
+        Further draws of the same stream kept because they reproduce Eq. 7 at two digits.
+    candidates : int
+        At most this many further draws are tried to find them.
+    damper : Budget
+        Both damper bushes for Jm.
+    pair_screen : Budget
+        Each (G, Y) bush layout pair for Jm.
+    pair_refine : Budget
+        The best ``refine_pairs`` screened pairs of each vehicle.
+    refine_pairs : int
+        Pairs refined per vehicle.
+    all_parameters : Budget
+        Strut and both bushes (the base vehicle's best layouts) for J1 and for J3.
+    span : float
+        Relative half-width of the draws (0.15 = +-15 %).
+    """
+
+    vehicles: int
+    consistent: int
+    candidates: int
+    damper: Budget
+    pair_screen: Budget
+    pair_refine: Budget
+    refine_pairs: int
+    all_parameters: Budget
+    span: float = 0.15
+
+
+#: Settings of the ``robustness`` study in each profile.
+ROBUSTNESS_SETTINGS: dict[str, RobustnessSettings] = {
+    "quick": RobustnessSettings(
+        vehicles=3,
+        consistent=1,
+        candidates=1000,
+        damper=Budget(population=2, generations=4, local_evaluations=80, local_starts=1),
+        pair_screen=Budget(population=1, generations=2, local_evaluations=40, local_starts=1),
+        pair_refine=Budget(population=2, generations=4, local_evaluations=80, local_starts=1),
+        refine_pairs=1,
+        all_parameters=Budget(population=1, generations=3, local_evaluations=80, local_starts=1),
+    ),
+    "full": RobustnessSettings(
+        vehicles=50,
+        consistent=12,
+        candidates=20000,
+        damper=Budget(population=4, generations=20, local_evaluations=300, local_starts=1),
+        pair_screen=Budget(population=1, generations=4, local_evaluations=150, local_starts=1),
+        pair_refine=Budget(population=6, generations=30, local_evaluations=1500, local_starts=2),
+        refine_pairs=3,
+        all_parameters=Budget(population=4, generations=25, local_evaluations=1500, local_starts=2),
     ),
 }

@@ -57,6 +57,16 @@ __all__ = [
     "nondominated",
     "knee",
     "pareto_front",
+    "GROUP_ROBUST_DAMPER",
+    "GROUP_ROBUST_PAIR",
+    "GROUP_ROBUST_ALL",
+    "ROBUST_HEADLINES",
+    "ROBUST_SAMPLES",
+    "RobustnessRecord",
+    "robust_headline_records",
+    "robust_distribution",
+    "robust_distributions",
+    "robust_pair_changes",
 ]
 
 #: Version of the study result files (:mod:`iwmlib.studies.store`) and of these records.
@@ -418,3 +428,129 @@ def pareto_front(records: Iterable[Mapping], front: str, design_set: str) -> lis
     mine = [r for r in records if r.get("front") == front and r.get("design_set") == design_set and r["nondominated"]]
     x = PARETO_FRONTS[front][0]
     return sorted(mine, key=lambda r: r[x])
+
+
+# --------------------------------------------------------------------------
+# the ``robustness`` study (beyond the paper): headline optima re-found for vehicles drawn around Table 1
+
+#: Record groups of the ``robustness`` study: both damper bushes; the inerter bush pairs; all parameters.
+GROUP_ROBUST_DAMPER = "robust damper"
+GROUP_ROBUST_PAIR = "robust pair"
+GROUP_ROBUST_ALL = "robust all"
+#: The paper's headline results the ``robustness`` study re-finds per vehicle:
+#: headline -> (its PAPER_RESULTS entry, the index minimised, its record group).
+ROBUST_HEADLINES: dict[str, tuple[str, str, str]] = {
+    "damper bushes, Jm": ("bushes.damper_both", "Jm", GROUP_ROBUST_DAMPER),
+    "best bush pair, Jm": ("bushes.inerter_best", "Jm", GROUP_ROBUST_PAIR),
+    "all parameters, J1": ("all.J1", "J1", GROUP_ROBUST_ALL),
+    "all parameters, J3": ("all.J3", "J3", GROUP_ROBUST_ALL),
+}
+#: Samples of vehicles: the base vehicle itself (draw 0); the random draws (an unconditional sample);
+#: further draws of the same stream kept only because they reproduce Eq. 7 (a sample of that subset).
+ROBUST_SAMPLES: tuple[str, ...] = ("nominal", "random", "eq7")
+
+
+class RobustnessRecord(StudyRecord):
+    """A record of the ``robustness`` study: a study record of one vehicle drawn around Table 1."""
+
+    headline: str  # a key of ROBUST_HEADLINES
+    draw: int  # 0: the base vehicle; 1, 2, ...: the drawn vehicles (params: its masses and stiffnesses)
+    sample: str  # one of ROBUST_SAMPLES
+    eq7_consistent: bool  # its default J1, J3, Jm round to the paper's Eq. 7 at two significant digits
+    factors: dict[str, float]  # drawn factor of each reconstructed Table 1 value [-]
+    span: float  # relative half-width of the draws (0.15 = +-15 %)
+    unsprung_total: str  # "kept" (masses rescaled to the stated total) or "free"
+
+
+def robust_headline_records(records: Iterable[Mapping]) -> dict[int, dict[str, dict]]:
+    """Per draw, the best feasible record of each headline (``{draw: {headline: record}}``).
+
+    The best bush pair of a draw is the lowest Jm over every pair it
+    screened and refined; every record is a verified optimum (or the
+    default design, ``fallback: "default"``).
+    """
+    out: dict[int, dict[str, dict]] = {}
+    for rec in records:
+        headline = rec.get("headline")
+        if headline not in ROBUST_HEADLINES or not rec.get("feasible"):
+            continue
+        index = ROBUST_HEADLINES[headline][1]
+        mine = out.setdefault(rec["draw"], {})
+        if headline not in mine or rec[index] < mine[headline][index]:
+            mine[headline] = dict(rec)
+    return dict(sorted(out.items()))
+
+
+def robust_distribution(values: Sequence[float]) -> dict[str, float | int | None]:
+    """``n``, ``min``, ``q1``, ``median``, ``q3``, ``max`` of ``values`` (None for an empty sample)."""
+    import numpy as np
+
+    v = np.asarray(list(values), dtype=float)
+    if v.size == 0:
+        return {"n": 0, "min": None, "q1": None, "median": None, "q3": None, "max": None}
+    q = np.quantile(v, [0.0, 0.25, 0.5, 0.75, 1.0])
+    return {"n": int(v.size), **{k: float(x) for k, x in zip(("min", "q1", "median", "q3", "max"), q)}}
+
+
+def robust_distributions(records: Iterable[Mapping]) -> list[dict]:
+    """Per headline: the change [%] of the base vehicle and its distribution over the draws.
+
+    Returns
+    -------
+    list of dict
+        ``headline``, ``index``, ``paper`` (its PAPER_RESULTS entry),
+        ``nominal`` (change of draw 0 [%], None if missing), ``random``
+        (:func:`robust_distribution` of the random draws) and ``eq7`` (of
+        every draw, random or not, that reproduces Eq. 7 at two digits).
+    """
+    by_draw = robust_headline_records(records)
+    rows = []
+    for headline, (paper, index, _group) in ROBUST_HEADLINES.items():
+        found = [(draw, recs[headline]) for draw, recs in by_draw.items() if headline in recs]
+        nominal = [rec["improvement"][index] for draw, rec in found if draw == 0]
+        rows.append(
+            {
+                "headline": headline,
+                "index": index,
+                "paper": paper,
+                "nominal": nominal[0] if nominal else None,
+                "random": robust_distribution(
+                    [rec["improvement"][index] for _, rec in found if rec["sample"] == "random"]
+                ),
+                "eq7": robust_distribution(
+                    [rec["improvement"][index] for draw, rec in found if draw != 0 and rec["eq7_consistent"]]
+                ),
+            }
+        )
+    return rows
+
+
+def robust_pair_changes(records: Iterable[Mapping], reference: tuple[str, str]) -> dict:
+    """How often the best bush pair of a drawn vehicle differs from ``reference`` (G layout, Y layout).
+
+    Returns
+    -------
+    dict
+        ``draws`` (drawn vehicles with a best pair), ``changed`` (how many
+        of them have another best pair), ``winners`` (``"G=..., Y=..."`` to
+        the number of drawn vehicles it wins, most first) and ``eq7_draws``
+        / ``eq7_changed``, the same two counts over the Eq. 7-consistent draws.
+    """
+    pairs = {
+        draw: (recs[headline]["stator_bush"]["layout"], recs[headline]["rotor_bush"]["layout"], recs[headline])
+        for draw, recs in robust_headline_records(records).items()
+        for headline in ("best bush pair, Jm",)
+        if headline in recs and draw != 0
+    }
+    winners: dict[str, int] = {}
+    for g, y, _ in pairs.values():
+        label = case_label({"stator_bush": g, "rotor_bush": y})
+        winners[label] = winners.get(label, 0) + 1
+    eq7 = [(g, y) for g, y, rec in pairs.values() if rec["eq7_consistent"]]
+    return {
+        "draws": len(pairs),
+        "changed": sum((g, y) != tuple(reference) for g, y, _ in pairs.values()),
+        "winners": dict(sorted(winners.items(), key=lambda item: (-item[1], item[0]))),
+        "eq7_draws": len(eq7),
+        "eq7_changed": sum(pair != tuple(reference) for pair in eq7),
+    }

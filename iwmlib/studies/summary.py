@@ -21,6 +21,7 @@ from .records import (
     PARETO_ALL,
     PARETO_FRONTS,
     PARETO_STRUT,
+    ROBUST_HEADLINES,
     best_damper,
     best_pair,
     best_single,
@@ -29,6 +30,8 @@ from .records import (
     optimised_slots,
     pareto_front,
     relaxation_curve,
+    robust_distributions,
+    robust_headline_records,
 )
 
 __all__ = [
@@ -41,6 +44,7 @@ __all__ = [
     "summarise_relaxation",
     "summarise_all",
     "summarise_sensitivity",
+    "summarise_robustness",
     "format_summary",
 ]
 
@@ -186,6 +190,28 @@ def summarise_sensitivity(records: Sequence[Mapping]) -> list[dict]:
                 "active": f"{rec['worst_change_percent']:+.2f} % vs optimum",
             }
         )
+    return rows
+
+
+def summarise_robustness(records: Sequence[Mapping]) -> list[dict]:
+    """Per headline: the base vehicle's optimum, and the random draw at the median change (range in ``active``)."""
+    by_draw = robust_headline_records(records)
+    rows = []
+    for dist in robust_distributions(records):
+        headline, index = dist["headline"], dist["index"]
+        paper = ROBUST_HEADLINES[headline][0]
+        if headline in by_draw.get(0, {}):
+            rows.append(summary_row(f"{headline}, base vehicle", by_draw[0][headline], paper))
+        drawn = sorted(
+            (recs[headline] for recs in by_draw.values() if headline in recs and recs[headline]["sample"] == "random"),
+            key=lambda rec: rec["improvement"][index],
+        )
+        if drawn:
+            row = summary_row(f"{headline}, median draw", drawn[(len(drawn) - 1) // 2], paper)
+            spread = dist["random"]
+            if spread["n"]:
+                row["active"] = f"{spread['n']} draws: {spread['min']:+.1f} .. {spread['max']:+.1f} %"
+            rows.append(row)
     return rows
 
 
