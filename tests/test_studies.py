@@ -23,7 +23,8 @@ def quick(tmp_path_factory):
 
 def test_every_study_writes_its_records(quick):
     results, records = quick
-    assert STUDIES == ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity", "fullband", "pareto")
+    assert STUDIES[:8] == ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity", "fullband", "pareto")
+    assert "robustness" in STUDIES
     assert PROFILES == ("quick", "full")
     for name in STUDIES:
         (path,) = (results / name).glob("*.json")
