@@ -21,6 +21,7 @@ parts:
     chapters:
       - file: book/chapters/10_fullband
       - file: book/chapters/11_pareto
+      - file: book/chapters/13_robustness
   - caption: About the results
     chapters:
       - file: book/reproducibility

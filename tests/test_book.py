@@ -31,6 +31,7 @@ EXPECTED = {
     "08_road_simulation": ["Time history, PSD and road profile", "Simulated RMS values"],
     "09_explorer": ["saved state", "Gains and PSDs of the initial design"],
     "11_pareto": ["Trade-off fronts of J1, J3 and Jm", "Knee designs of the fronts"],
+    "13_robustness": ["Table 13.2. Headline changes", "Box plots of the headline changes", "Beyond the paper"],
     "10_fullband": ["The J_m optima of the paper and the full-band optima", "Gap deformation PSDs", "Beyond the paper"],
 }
 

@@ -45,7 +45,7 @@ def test_notebook_executes_with_quick_parameters(chapter):
 
 def test_study_notebooks_share_the_results_cache():
     _, results, _ = executed_book()
-    for name in ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity", "fullband", "pareto"):
+    for name in ("bushes", "jm_all", "strut", "relaxation", "all", "sensitivity", "fullband", "pareto", "robustness"):
         assert len(list((results / name).glob("*.json"))) == 1, name  # one run per study: every chapter used the same
     assert any((results / "cache").glob("*.json"))
 

@@ -51,6 +51,7 @@ CHAPTERS: tuple[Chapter, ...] = (
     Chapter("explorer", "09_explorer", "interactive explorer"),
     Chapter("fullband", "10_fullband", "beyond the paper: the full-band gap Jm_H2"),
     Chapter("pareto", "11_pareto", "beyond the paper: J1-Jm, J3-Jm and J1-J3 trade-off fronts"),
+    Chapter("robustness", "13_robustness", "beyond the paper: the headline results for vehicles drawn around Table 1"),
 )
 
 _ALIASES = {"benchmark": "model", "bush": "bushes", "all_jm": "jm_all", "simulation": "road", "sensitivities": "sensitivity"}

@@ -67,6 +67,8 @@ __all__ = [
     "robust_distribution",
     "robust_distributions",
     "robust_pair_changes",
+    "robust_pair_margins",
+    "robust_correlations",
 ]
 
 #: Version of the study result files (:mod:`iwmlib.studies.store`) and of these records.
@@ -554,3 +556,55 @@ def robust_pair_changes(records: Iterable[Mapping], reference: tuple[str, str]) 
         "eq7_draws": len(eq7),
         "eq7_changed": sum(pair != tuple(reference) for pair in eq7),
     }
+
+
+def robust_pair_margins(records: Iterable[Mapping]) -> dict[int, float]:
+    """Per draw: how far the second-best bush pair is behind the best [percentage points of the Jm change]."""
+    best_of: dict[int, dict[tuple[str, str], float]] = {}
+    for rec in records:
+        if rec.get("headline") == "best bush pair, Jm" and rec.get("feasible"):
+            pair = (rec["stator_bush"]["layout"], rec["rotor_bush"]["layout"])
+            mine = best_of.setdefault(rec["draw"], {})
+            mine[pair] = min(mine.get(pair, float("inf")), rec["improvement"]["Jm"])
+    return {
+        draw: sorted(changes.values())[1] - sorted(changes.values())[0]
+        for draw, changes in sorted(best_of.items())
+        if len(changes) > 1
+    }
+
+
+def robust_correlations(records: Iterable[Mapping], names: Sequence[str]) -> dict[str, dict[str, float]]:
+    """Spearman rank correlation of each headline change with each vehicle parameter, over the random draws.
+
+    Parameters
+    ----------
+    records : iterable of dict
+        Records of the ``robustness`` study.
+    names : sequence of str
+        Vehicle parameters (e.g. :data:`iwmlib.parameters.RECONSTRUCTED`).
+
+    Returns
+    -------
+    dict
+        Headline -> parameter -> rank correlation in [-1, 1] (NaN where a
+        parameter does not vary or there are fewer than three draws).
+    """
+    import numpy as np
+
+    def ranks(x: np.ndarray) -> np.ndarray:
+        return np.argsort(np.argsort(x)).astype(float)
+
+    out: dict[str, dict[str, float]] = {}
+    by_draw = robust_headline_records(records)
+    for headline, (_, index, _) in ROBUST_HEADLINES.items():
+        recs = [r[headline] for r in by_draw.values() if headline in r and r[headline]["sample"] == "random"]
+        change = np.array([r["improvement"][index] for r in recs])
+        row = {}
+        for name in names:
+            value = np.array([r["params"][name] for r in recs])
+            if len(recs) < 3 or np.ptp(value) == 0 or np.ptp(change) == 0:
+                row[name] = float("nan")
+            else:
+                row[name] = float(np.corrcoef(ranks(value), ranks(change))[0, 1])
+        out[headline] = row
+    return out
