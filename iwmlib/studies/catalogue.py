@@ -903,6 +903,12 @@ def run_study(
         ``["c", "b"]``), ``span`` (relative variation, 0 < span < 1;
         default the profile's ``spread``, 0.2) and ``grid`` (odd points per
         axis; default the profile's).
+        ``robustness``: ``vehicles`` (random draws, >= 1), ``consistent``
+        (further draws kept because they reproduce Eq. 7, >= 0),
+        ``candidates`` (at most this many further draws tried), ``span``
+        (0 < span < 1; default 0.15), ``draw_seed``, ``unsprung_total``
+        (``"kept"`` or ``"free"``); defaults from
+        :data:`~iwmlib.studies.profiles.ROBUSTNESS_SETTINGS`.
     dask : str or distributed.Client, optional
         Run the optimisations on a Dask cluster instead of joblib's
         processes: ``"local"`` (a ``LocalCluster`` of this machine), the
