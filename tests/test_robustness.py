@@ -23,6 +23,7 @@ from iwmlib.studies.records import (
     robust_distributions,
     robust_headline_records,
     robust_pair_changes,
+    robust_shortlist_check,
 )
 
 QUICK = ROBUSTNESS_SETTINGS["quick"]
@@ -230,3 +231,28 @@ def test_cli_bad_option_is_one_line(tmp_path, capsys):
     code = main(["optimise", "robustness", "-o", "vehicles=0", "--results-dir", str(tmp_path), "--no-progress"])
     _, err = capsys.readouterr()
     assert code == 2 and "vehicles must be an integer >= 1" in err and len(err.strip().splitlines()) == 1
+
+
+def test_drawn_vehicles_screen_the_base_vehicles_shortlist(robust, monkeypatch):
+    import dataclasses
+
+    import iwmlib.studies.catalogue as catalogue
+
+    results, records, bushes = robust
+    short = dataclasses.replace(QUICK, shortlist=1, full_screen_draws=1)
+    monkeypatch.setitem(catalogue.ROBUSTNESS_SETTINGS, "quick", short)
+    recs = quick_run("robustness", results)
+    screens = [r for r in recs if r["headline"] == "best bush pair, Jm" and r["stage"] == "screen"]
+    per_draw = len(LAYOUTS) ** 2 - 1
+    for draw in {r["draw"] for r in recs}:
+        mine = [r for r in screens if r["draw"] == draw]
+        every = draw in (0, 1)  # the base vehicle and the first random draw screen every pair
+        assert len(mine) == (per_draw if every else 1) and all(r["every_pair"] == every for r in mine)
+        if not every:
+            assert [r["base_rank"] for r in mine] == [1]
+    ranks = sorted(r["base_rank"] for r in screens if r["draw"] == 0)
+    assert ranks == list(range(1, per_draw + 1))
+    top = [r for r in screens if r["draw"] == 0 and r["base_rank"] == 1][0]
+    assert top["case"] == best_pair(bushes)["case"]
+    check = robust_shortlist_check(recs)
+    assert set(check["ranks"]) == {1} and 1 <= check["worst"] <= per_draw

@@ -950,7 +950,7 @@ def plot_robustness(
             ax.axhline(paper[headline], color="tab:red", ls="--", lw=1.2, label="paper")
         ax.set_title(f"{headline}", fontsize=10)
         ax.set_ylabel(f"change of ${INDICES[dist['index']].tex}$ [%]")
-        if ax.get_legend_handles_labels()[0]:
+        if ax is axes[0][0] and ax.get_legend_handles_labels()[0]:
             ax.legend(fontsize=7)
     fig.tight_layout()
     return fig

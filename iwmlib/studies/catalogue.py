@@ -86,6 +86,7 @@ from .records import (
     PARETO_ALL,
     PARETO_FRONTS,
     PARETO_STRUT,
+    ROBUST_HEADLINES,
     STAGE_FULL,
     STAGE_REFINE,
     STAGE_SCREEN,
@@ -584,6 +585,10 @@ def _may_match_fast(params: VehicleParameters, road: Road) -> bool:
     return _may_match_benchmark(indices)
 
 
+#: The index each headline of the robustness study minimises.
+ROBUST_OBJECTIVES: dict[str, str] = {headline: index for headline, (_, index, _) in ROBUST_HEADLINES.items()}
+
+
 def _robust_labels(ctx: Context, draw: VehicleDraw, sample: str, eq7: bool, headline: str, lay, group, stage) -> dict:
     return {
         "case": case_label(lay),
@@ -599,63 +604,59 @@ def _robust_labels(ctx: Context, draw: VehicleDraw, sample: str, eq7: bool, head
     }
 
 
+def _base_pair_ranking(bushes: Sequence[dict], layouts: Sequence[str]) -> list[tuple[str, str]]:
+    """Every (G, Y) bush layout pair but the damper pair, best first by the base vehicle's Jm (``bushes`` study)."""
+    found = best_by_pair(bushes, GROUP_PAIR)
+    pairs = [(g, y) for g in layouts for y in layouts if (g, y) != ("I-1", "I-1")]
+    return sorted(pairs, key=lambda pair: found[pair]["Jm"] if pair in found else math.inf)
+
+
 def _study_robustness(ctx: Context) -> list[dict]:
-    """Per vehicle: both damper bushes, every bush pair (screened, the best refined), all parameters for J1, J3.
+    """Per vehicle: both damper bushes, the bush pairs (screened, the best refined), all parameters for J1, J3.
 
     Every optimisation of a drawn vehicle starts from the base vehicle's
     optimum of the same layouts (``bushes`` and ``all`` studies); its limits
-    are that vehicle's own default indices. All-parameter designs keep the
-    base vehicle's best layouts for J1 and for J3 (their values are
-    re-optimised, their layouts are not searched again).
+    are that vehicle's own default indices. The base vehicle and the first
+    ``full_screen_draws`` random draws screen every bush pair, the others
+    the ``shortlist`` pairs best for the base vehicle (each pair record
+    carries its ``base_rank``, so the first ones check the shortlist).
+    All-parameter designs keep the base vehicle's best layouts for J1 and
+    for J3 (their values are re-optimised, their layouts not searched again).
     """
     settings = ROBUSTNESS_SETTINGS[ctx.profile_name]
     bushes = _dependency(ctx, "bushes")
     every = _dependency(ctx, "all")
-    damper_source = best_damper(bushes, BUSHES)
     pair_sources = best_by_pair(bushes, GROUP_PAIR)
-    all_sources = {objective: best(every, objective=objective) for objective in ("J1", "J3")}
-    default = default_record()
-    pairs = [(g, y) for g in ctx.layouts for y in ctx.layouts if (g, y) != ("I-1", "I-1")]
+    ranking = _base_pair_ranking(bushes, ctx.layouts)
+    sources = {
+        "damper bushes, Jm": best_damper(bushes, BUSHES),
+        **{f"all parameters, {objective}": best(every, objective=objective) for objective in ("J1", "J3")},
+    }
+    groups = {"damper bushes, Jm": GROUP_ROBUST_DAMPER}
+    budgets = {"damper bushes, Jm": settings.damper}
     first: list = []
-    screens: dict[int, list[int]] = {}
+    screens: list[list[int]] = []
     vehicles = _robustness_vehicles(ctx)
     for draw, sample, eq7 in vehicles:
 
-        def task(headline, objective, lay, group, stage, budget, sources, draw=draw, sample=sample, eq7=eq7):
+        def task(headline, objective, lay, group, stage, budget, starts, extra=None, draw=draw, sample=sample, eq7=eq7):
             problem = Problem(objective, dict(lay), 0.0, draw.params, ctx.road)
-            labels = _robust_labels(ctx, draw, sample, eq7, headline, lay, group, stage)
-            points = [start_point(problem, [src]) for src in sources]
-            return ctx.task(labels, problem, budget, points)
+            labels = {**_robust_labels(ctx, draw, sample, eq7, headline, lay, group, stage), **(extra or {})}
+            return ctx.task(labels, problem, budget, [start_point(problem, [src]) for src in starts])
 
-        lay = {slot: "I-1" for slot in BUSHES}
-        first.append(
-            task(
-                "damper bushes, Jm",
-                "Jm",
-                lay,
-                GROUP_ROBUST_DAMPER,
-                STAGE_FULL,
-                settings.damper,
-                [damper_source, default],
-            )
-        )
-        for objective, source in all_sources.items():
-            lay = {slot: source[slot]["layout"] for slot in ("strut", *BUSHES)}
-            first.append(
-                task(
-                    f"all parameters, {objective}",
-                    objective,
-                    lay,
-                    GROUP_ROBUST_ALL,
-                    STAGE_FULL,
-                    settings.all_parameters,
-                    [source, default],
-                )
-            )
-        screens[draw.index] = []
-        for g, y in pairs:
+        for headline, source in sources.items():
+            objective = ROBUST_OBJECTIVES[headline]
+            lay = {slot: source[slot]["layout"] for slot in optimised_slots(source)}
+            group, budget = groups.get(headline, GROUP_ROBUST_ALL), budgets.get(headline, settings.all_parameters)
+            first.append(task(headline, objective, lay, group, STAGE_FULL, budget, [source, default_record()]))
+        every_pair = sample == "nominal" or (sample == "random" and draw.index <= settings.full_screen_draws)
+        screened = ranking if every_pair or settings.shortlist is None else ranking[: settings.shortlist]
+        screens.append([])
+        for g, y in screened:
             lay = {"stator_bush": g, "rotor_bush": y}
-            screens[draw.index].append(len(first))
+            extra = {"base_rank": ranking.index((g, y)) + 1, "every_pair": every_pair}
+            screens[-1].append(len(first))
+            starts = [pair_sources.get((g, y)), default_record()]
             first.append(
                 task(
                     "best bush pair, Jm",
@@ -664,12 +665,13 @@ def _study_robustness(ctx: Context) -> list[dict]:
                     GROUP_ROBUST_PAIR,
                     STAGE_SCREEN,
                     settings.pair_screen,
-                    [pair_sources.get((g, y)), default],
+                    starts,
+                    extra,
                 )
             )
     records = ctx.run(first, f"{len(vehicles)} vehicles: damper bushes, all parameters, pair screen")
     refine = []
-    for mine in screens.values():
+    for mine in screens:
         ranked = sorted((i for i in mine if records[i]["feasible"]), key=lambda i: records[i]["Jm"])
         for i in ranked[: settings.refine_pairs]:
             screened = first[i]

@@ -162,6 +162,10 @@ class RobustnessSettings:
         The best ``refine_pairs`` screened pairs of each vehicle.
     refine_pairs : int
         Pairs refined per vehicle.
+    shortlist : int or None
+        Pairs screened per drawn vehicle: the base vehicle's best ones (None: every pair).
+    full_screen_draws : int
+        The first random draws screen every pair nonetheless (a check of the shortlist).
     all_parameters : Budget
         Strut and both bushes (the base vehicle's best layouts) for J1 and for J3.
     span : float
@@ -175,6 +179,8 @@ class RobustnessSettings:
     pair_screen: Budget
     pair_refine: Budget
     refine_pairs: int
+    shortlist: int | None
+    full_screen_draws: int
     all_parameters: Budget
     span: float = 0.15
 
@@ -189,6 +195,8 @@ ROBUSTNESS_SETTINGS: dict[str, RobustnessSettings] = {
         pair_screen=Budget(population=1, generations=2, local_evaluations=40, local_starts=1),
         pair_refine=Budget(population=2, generations=4, local_evaluations=80, local_starts=1),
         refine_pairs=1,
+        shortlist=4,
+        full_screen_draws=1,
         all_parameters=Budget(population=1, generations=3, local_evaluations=80, local_starts=1),
     ),
     "full": RobustnessSettings(
@@ -199,6 +207,8 @@ ROBUSTNESS_SETTINGS: dict[str, RobustnessSettings] = {
         pair_screen=Budget(population=1, generations=4, local_evaluations=150, local_starts=1),
         pair_refine=Budget(population=6, generations=30, local_evaluations=1500, local_starts=2),
         refine_pairs=3,
+        shortlist=16,
+        full_screen_draws=4,
         all_parameters=Budget(population=4, generations=25, local_evaluations=1500, local_starts=2),
     ),
 }

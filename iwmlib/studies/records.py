@@ -68,6 +68,7 @@ __all__ = [
     "robust_distributions",
     "robust_pair_changes",
     "robust_pair_margins",
+    "robust_shortlist_check",
     "robust_correlations",
 ]
 
@@ -462,6 +463,8 @@ class RobustnessRecord(StudyRecord):
     factors: dict[str, float]  # drawn factor of each reconstructed Table 1 value [-]
     span: float  # relative half-width of the draws (0.15 = +-15 %)
     unsprung_total: str  # "kept" (masses rescaled to the stated total) or "free"
+    base_rank: int  # bush pairs only: rank of the pair for the base vehicle (1: its best pair)
+    every_pair: bool  # bush pairs only: this vehicle screened every pair (not only the shortlist)
 
 
 def robust_headline_records(records: Iterable[Mapping]) -> dict[int, dict[str, dict]]:
@@ -608,3 +611,22 @@ def robust_correlations(records: Iterable[Mapping], names: Sequence[str]) -> dic
                 row[name] = float(np.corrcoef(ranks(value), ranks(change))[0, 1])
         out[headline] = row
     return out
+
+
+def robust_shortlist_check(records: Iterable[Mapping]) -> dict:
+    """Where the winning bush pair of each drawn vehicle that screened *every* pair ranks for the base vehicle.
+
+    Returns
+    -------
+    dict
+        ``ranks``: draw -> base-vehicle rank of its best pair (1: the base
+        vehicle's best); ``worst``: the largest of them (None if no such
+        draw). A shortlist of the base vehicle's best ``worst`` pairs or more
+        would have contained every winner of these draws.
+    """
+    ranks = {
+        draw: recs["best bush pair, Jm"]["base_rank"]
+        for draw, recs in robust_headline_records(records).items()
+        if draw != 0 and "best bush pair, Jm" in recs and recs["best bush pair, Jm"].get("every_pair")
+    }
+    return {"ranks": ranks, "worst": max(ranks.values()) if ranks else None}
