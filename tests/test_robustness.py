@@ -124,6 +124,14 @@ def test_every_vehicle_has_every_headline(robust):
     per_draw = len(LAYOUTS) ** 2 - 1
     assert sum(r["stage"] == "screen" for r in pairs) == per_draw * len(draws)
     assert sum(r["stage"] == "refine" for r in pairs) <= QUICK.refine_pairs * len(draws)
+    for objective in ("J1", "J3"):
+        mine = [r for r in records if r["headline"] == f"all parameters, {objective}"]
+        assert sum(r["stage"] == "full" for r in mine) == len(draws)
+        refined = [r for r in mine if r["stage"] == "refine"]
+        assert len(refined) == QUICK.all_refine  # the vehicles with the smallest gains, again
+        gains = sorted((r["improvement"][objective] for r in mine if r["stage"] == "full"), reverse=True)
+        first = {r["draw"]: r["improvement"][objective] for r in mine if r["stage"] == "full"}
+        assert sorted((first[r["draw"]] for r in refined), reverse=True) == gains[: QUICK.all_refine]
 
 
 def test_records_are_the_drawn_vehicles_with_their_eq7_flag(robust):

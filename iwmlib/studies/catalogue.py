@@ -611,6 +611,22 @@ def _base_pair_ranking(bushes: Sequence[dict], layouts: Sequence[str]) -> list[t
     return sorted(pairs, key=lambda pair: found[pair]["Jm"] if pair in found else math.inf)
 
 
+def _robust_all_refine(ctx: Context, tasks: Sequence, records: Sequence[dict], sources: Mapping[str, dict]) -> list:
+    """Refining tasks of the ``all_refine`` vehicles with the smallest all-parameter gain, per objective."""
+    settings = ROBUSTNESS_SETTINGS[ctx.profile_name]
+    refine = []
+    for objective in ("J1", "J3"):
+        headline = f"all parameters, {objective}"
+        mine = [i for i, rec in enumerate(records) if tasks[i].labels["headline"] == headline]
+        worst = sorted(mine, key=lambda i: records[i]["improvement"][objective], reverse=True)[: settings.all_refine]
+        for i in worst:
+            problem = tasks[i].problem
+            points = [start_point(problem, [records[i]]), start_point(problem, [sources[headline]])]
+            labels = {**tasks[i].labels, "stage": STAGE_REFINE}
+            refine.append(ctx.task(labels, problem, settings.all_refine_budget, points))
+    return refine
+
+
 def _study_robustness(ctx: Context) -> list[dict]:
     """Per vehicle: both damper bushes, the bush pairs (screened, the best refined), all parameters for J1, J3.
 
@@ -621,7 +637,9 @@ def _study_robustness(ctx: Context) -> list[dict]:
     the ``shortlist`` pairs best for the base vehicle (each pair record
     carries its ``base_rank``, so the first ones check the shortlist).
     All-parameter designs keep the base vehicle's best layouts for J1 and
-    for J3 (their values are re-optimised, their layouts not searched again).
+    for J3 (their values are re-optimised, their layouts not searched again);
+    the ``all_refine`` vehicles with the smallest gain are refined again
+    with a larger budget.
     """
     settings = ROBUSTNESS_SETTINGS[ctx.profile_name]
     bushes = _dependency(ctx, "bushes")
@@ -670,7 +688,7 @@ def _study_robustness(ctx: Context) -> list[dict]:
                 )
             )
     records = ctx.run(first, f"{len(vehicles)} vehicles: damper bushes, all parameters, pair screen")
-    refine = []
+    refine = _robust_all_refine(ctx, first, records, sources)
     for mine in screens:
         ranked = sorted((i for i in mine if records[i]["feasible"]), key=lambda i: records[i]["Jm"])
         for i in ranked[: settings.refine_pairs]:
@@ -680,7 +698,7 @@ def _study_robustness(ctx: Context) -> list[dict]:
             points = [start_point(screened.problem, [records[i]]), start_point(screened.problem, [source])]
             labels = {**screened.labels, "stage": STAGE_REFINE}
             refine.append(ctx.task(labels, screened.problem, settings.pair_refine, points))
-    return records + ctx.run(refine, f"{len(vehicles)} vehicles: pair refine")
+    return records + ctx.run(refine, f"{len(vehicles)} vehicles: refine the best pairs and the smallest gains")
 
 
 @dataclass(frozen=True)

@@ -168,6 +168,10 @@ class RobustnessSettings:
         The first random draws screen every pair nonetheless (a check of the shortlist).
     all_parameters : Budget
         Strut and both bushes (the base vehicle's best layouts) for J1 and for J3.
+    all_refine : int
+        Per objective, the vehicles with the smallest all-parameter gains re-optimised again ...
+    all_refine_budget : Budget
+        ... with this budget (the lower tail is where a small budget falls short most).
     span : float
         Relative half-width of the draws (0.15 = +-15 %).
     """
@@ -182,6 +186,8 @@ class RobustnessSettings:
     shortlist: int | None
     full_screen_draws: int
     all_parameters: Budget
+    all_refine: int
+    all_refine_budget: Budget
     span: float = 0.15
 
 
@@ -198,6 +204,8 @@ ROBUSTNESS_SETTINGS: dict[str, RobustnessSettings] = {
         shortlist=4,
         full_screen_draws=1,
         all_parameters=Budget(population=1, generations=3, local_evaluations=80, local_starts=1),
+        all_refine=1,
+        all_refine_budget=Budget(population=2, generations=4, local_evaluations=100, local_starts=1),
     ),
     "full": RobustnessSettings(
         vehicles=50,
@@ -206,9 +214,11 @@ ROBUSTNESS_SETTINGS: dict[str, RobustnessSettings] = {
         damper=Budget(population=4, generations=20, local_evaluations=300, local_starts=1),
         pair_screen=Budget(population=1, generations=4, local_evaluations=150, local_starts=1),
         pair_refine=Budget(population=6, generations=30, local_evaluations=1500, local_starts=2),
-        refine_pairs=3,
-        shortlist=16,
+        refine_pairs=2,
+        shortlist=8,
         full_screen_draws=4,
-        all_parameters=Budget(population=4, generations=25, local_evaluations=1500, local_starts=2),
+        all_parameters=Budget(population=6, generations=40, local_evaluations=3000, local_starts=2),
+        all_refine=6,
+        all_refine_budget=_FULL_BUDGET,
     ),
 }
