@@ -19,10 +19,12 @@ from iwmlib.studies.records import (
     ROBUST_HEADLINES,
     ROBUST_SAMPLES,
     best_pair,
+    robust_correlations,
     robust_distribution,
     robust_distributions,
     robust_headline_records,
     robust_pair_changes,
+    robust_pair_margins,
     robust_shortlist_check,
 )
 
@@ -264,3 +266,37 @@ def test_drawn_vehicles_screen_the_base_vehicles_shortlist(robust, monkeypatch):
     assert top["case"] == best_pair(bushes)["case"]
     check = robust_shortlist_check(recs)
     assert set(check["ranks"]) == {1} and 1 <= check["worst"] <= per_draw
+
+
+def _synthetic(draw, headline, change, pair=("I-1", "I-1"), sample="random", **params):
+    index = ROBUST_HEADLINES[headline][1]
+    return {
+        "headline": headline,
+        "draw": draw,
+        "sample": sample,
+        "feasible": True,
+        "eq7_consistent": False,
+        index: 1.0 + change / 100,
+        "improvement": {index: change},
+        "stator_bush": {"layout": pair[0]},
+        "rotor_bush": {"layout": pair[1]},
+        "params": {"m1": 60.0, "k1": 4e5, **params},
+    }
+
+
+def test_pair_margins_and_rank_correlations_of_synthetic_records():
+    pair = "best bush pair, Jm"
+    records = [
+        _synthetic(1, pair, -99.0, ("III-4", "III-3")),
+        _synthetic(1, pair, -98.5, ("III-5", "III-3")),
+        _synthetic(1, pair, -98.9, ("III-4", "III-3")),  # a worse record of the same pair does not count
+        _synthetic(2, pair, -97.0, ("III-6", "III-7")),
+    ]
+    assert robust_pair_margins(records) == {1: pytest.approx(0.5)}  # draw 2 has a single pair
+    changes = robust_pair_changes(records, ("III-4", "III-3"))
+    assert changes["draws"] == 2 and changes["changed"] == 1
+    assert changes["winners"] == {"G=III-4, Y=III-3": 1, "G=III-6, Y=III-7": 1}
+    j1 = "all parameters, J1"
+    records = [_synthetic(d, j1, -10.0 - d, k1=4e5 * (1 + 0.01 * d), m1=60.0) for d in range(1, 6)]
+    corr = robust_correlations(records, ["k1", "m1"])[j1]
+    assert corr["k1"] == pytest.approx(-1.0) and math.isnan(corr["m1"])  # m1 does not vary
