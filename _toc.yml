@@ -22,6 +22,7 @@ parts:
       - file: book/chapters/10_fullband
       - file: book/chapters/11_pareto
       - file: book/chapters/12_passive_bound
+      - file: book/chapters/13_robustness
   - caption: About the results
     chapters:
       - file: book/reproducibility

@@ -33,6 +33,7 @@ def test_every_study_writes_its_records(quick):
         "fullband",
         "pareto",
         "passive_bound",
+        "robustness",
     )
     assert PROFILES == ("quick", "full")
     for name in STUDIES:

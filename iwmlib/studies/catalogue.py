@@ -27,6 +27,9 @@ study          what                                                        paper
 ``sensitivity`` damping and inertance of the best designs varied +-20 %    Sec. 5,
                on a grid, stiffness fixed (options: any one or two         Figs. 6-7
                elements, any span)
+``robustness`` beyond the paper: the headline optima (damper bushes, best  --
+               bush pair, all parameters for J1 and J3) re-found for
+               vehicles drawn around the reconstructed Table 1
 =============  ==========================================================  ==========
 
 Where a study has many layout combinations (the bush pairs of ``bushes``,
@@ -60,7 +63,7 @@ import numpy as np
 
 from .._validation import check_jobs, check_seed
 from ..indices import BatchEvaluator, evaluate
-from ..model import iwm_model
+from ..model import Design, iwm_model
 from ..networks import BIQUADRATIC, LAYOUTS, biquadratic_absorber, layout_biquadratic
 from ..optimise import (
     BIQUADRATIC_VARIABLES,
@@ -71,14 +74,15 @@ from ..optimise import (
     biquadratic_at_bounds,
     design_from_record,
 )
-from ..parameters import VehicleParameters
+from ..paper import PAPER_DEFAULT, matches_benchmark, round_significant
+from ..parameters import UNSPRUNG_TOTALS, VehicleDraw, VehicleParameters, check_span, draw_vehicles
 from ..quantities import ELEMENT_NAMES
 from ..road import Road
 from ..synthesis import nearest_layout, realise
 from . import summary
 from .cluster import check_dask, dask_from_env
 from .engine import Context, default_record, staged, start_point
-from .profiles import PROFILE_SETTINGS, PROFILES, Profile
+from .profiles import PROFILE_SETTINGS, PROFILES, ROBUSTNESS_SETTINGS, Profile
 from .records import (
     BOUND_PROBLEMS,
     BOUND_STARTS,
@@ -90,14 +94,21 @@ from .records import (
     GROUP_DAMPER,
     GROUP_PAIR,
     GROUP_RELAXATION,
+    GROUP_ROBUST_ALL,
+    GROUP_ROBUST_DAMPER,
+    GROUP_ROBUST_PAIR,
     GROUP_SINGLE,
     GROUP_STRUT,
     PARETO_ALL,
     PARETO_FRONTS,
     PARETO_STRUT,
+    ROBUST_HEADLINES,
     STAGE_FULL,
+    STAGE_REFINE,
+    STAGE_SCREEN,
     best,
     best_by_pair,
+    best_damper,
     bound_layout_record,
     bound_layout_records,
     case_label,
@@ -655,6 +666,223 @@ def _study_passive_bound(ctx: Context) -> list[dict]:
     return out
 
 
+# robustness (beyond the paper): the headline optima for vehicles drawn around the reconstructed Table 1
+
+#: Relative widening of the Eq. 7 rounding windows in the fast pre-filter of candidate draws.
+_EQ7_PREFILTER_RTOL = 1e-4
+#: Candidate draws evaluated per batch while looking for Eq. 7-consistent vehicles.
+_EQ7_CHUNK = 500
+
+
+def _check_robustness_options(options: Mapping, profile: Profile) -> dict:
+    """The robustness study's options, checked and resolved (they enter the run key).
+
+    ``vehicles``: random draws (>= 1); ``consistent``: further draws kept
+    because they reproduce Eq. 7 at two digits (>= 0); ``candidates``: at
+    most this many further draws tried for them (>= 1); ``span``: relative
+    half-width of the log-uniform factors, 0 < span < 1; ``draw_seed``:
+    seed of the draws (>= 0); ``unsprung_total``: ``"kept"`` (the four
+    unsprung masses rescaled to their stated total) or ``"free"``. Defaults
+    from :data:`~iwmlib.studies.profiles.ROBUSTNESS_SETTINGS`.
+    """
+    known = ("vehicles", "consistent", "candidates", "span", "draw_seed", "unsprung_total")
+    unknown = [key for key in options if key not in known]
+    if unknown:
+        raise ValueError(f"unknown option {unknown[0]!r} of study 'robustness'; its options: {', '.join(known)}")
+    settings = ROBUSTNESS_SETTINGS[next(name for name, p in PROFILE_SETTINGS.items() if p is profile)]
+
+    def count(name: str, default: int, low: int) -> int:
+        value = options.get(name)
+        value = default if value is None else value
+        if isinstance(value, bool) or not isinstance(value, int) or value < low:
+            raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
+        return int(value)
+
+    span = options.get("span")
+    total = options.get("unsprung_total", "kept")
+    if total not in UNSPRUNG_TOTALS:
+        raise ValueError(f"unsprung_total must be one of {', '.join(UNSPRUNG_TOTALS)}, got {total!r}")
+    seed = options.get("draw_seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ValueError(f"draw_seed must be a non-negative integer, got {seed!r}")
+    return {
+        "vehicles": count("vehicles", settings.vehicles, 1),
+        "consistent": count("consistent", settings.consistent, 0),
+        "candidates": count("candidates", settings.candidates, 1),
+        "span": check_span(settings.span if span is None else span),
+        "draw_seed": int(seed),
+        "unsprung_total": total,
+    }
+
+
+def _may_match_benchmark(indices: Mapping[str, float]) -> bool:
+    """Whether indices [SI] from a fast route could round to Eq. 7 (each index's window widened a little)."""
+    return all(
+        any(
+            round_significant(indices[name] * (1.0 + e), 2) == round_significant(value, 2)
+            for e in (-_EQ7_PREFILTER_RTOL, 0.0, _EQ7_PREFILTER_RTOL)
+        )
+        for name, value in PAPER_DEFAULT.items()
+    )
+
+
+def _eq7_consistent(params: VehicleParameters, road: Road) -> bool:
+    """Whether the default design of ``params`` reproduces Eq. 7 at two digits (polynomial route)."""
+    return matches_benchmark(evaluate(Design(), iwm_model(params), road).as_dict())
+
+
+def _robustness_vehicles(ctx: Context) -> list[tuple[VehicleDraw, str, bool]]:
+    """(draw, sample, Eq. 7-consistent) of the base vehicle, the random draws and the Eq. 7 draws.
+
+    The Eq. 7 draws continue the random stream after the random draws: each
+    candidate is pre-filtered by the state-space route and confirmed by the
+    polynomial route; at most ``candidates`` are tried.
+    """
+    opts = ctx.options
+    n = opts["vehicles"]
+
+    def stream(count: int) -> list[VehicleDraw]:
+        return draw_vehicles(count, opts["span"], opts["draw_seed"], ctx.params, opts["unsprung_total"])
+
+    base = VehicleDraw(0, ctx.params, {})
+    out = [(base, "nominal", _eq7_consistent(ctx.params, ctx.road))]
+    out += [(d, "random", _eq7_consistent(d.params, ctx.road)) for d in stream(n)]
+    found, tried = 0, 0
+    while found < opts["consistent"] and tried < opts["candidates"]:
+        chunk = min(_EQ7_CHUNK, opts["candidates"] - tried)
+        for draw in stream(n + tried + chunk)[n + tried :]:
+            if found < opts["consistent"] and _may_match_fast(draw.params, ctx.road):
+                if _eq7_consistent(draw.params, ctx.road):
+                    out.append((draw, "eq7", True))
+                    found += 1
+        tried += chunk
+    return out
+
+
+def _may_match_fast(params: VehicleParameters, road: Road) -> bool:
+    """The pre-filter of :func:`_robustness_vehicles`: the state-space route's indices of the default design."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        indices = evaluate(Design(), iwm_model(params), road, method="state-space").as_dict()
+    return _may_match_benchmark(indices)
+
+
+#: The index each headline of the robustness study minimises.
+ROBUST_OBJECTIVES: dict[str, str] = {headline: index for headline, (_, index, _) in ROBUST_HEADLINES.items()}
+
+
+def _robust_labels(ctx: Context, draw: VehicleDraw, sample: str, eq7: bool, headline: str, lay, group, stage) -> dict:
+    return {
+        "case": case_label(lay),
+        "group": group,
+        "stage": stage,
+        "headline": headline,
+        "draw": draw.index,
+        "sample": sample,
+        "eq7_consistent": eq7,
+        "factors": dict(draw.factors),
+        "span": ctx.options["span"],
+        "unsprung_total": ctx.options["unsprung_total"],
+    }
+
+
+def _base_pair_ranking(bushes: Sequence[dict], layouts: Sequence[str]) -> list[tuple[str, str]]:
+    """Every (G, Y) bush layout pair but the damper pair, best first by the base vehicle's Jm (``bushes`` study)."""
+    found = best_by_pair(bushes, GROUP_PAIR)
+    pairs = [(g, y) for g in layouts for y in layouts if (g, y) != ("I-1", "I-1")]
+    return sorted(pairs, key=lambda pair: found[pair]["Jm"] if pair in found else math.inf)
+
+
+def _robust_all_refine(ctx: Context, tasks: Sequence, records: Sequence[dict], sources: Mapping[str, dict]) -> list:
+    """Refining tasks of the ``all_refine`` vehicles with the smallest all-parameter gain, per objective."""
+    settings = ROBUSTNESS_SETTINGS[ctx.profile_name]
+    refine = []
+    for objective in ("J1", "J3"):
+        headline = f"all parameters, {objective}"
+        mine = [i for i, rec in enumerate(records) if tasks[i].labels["headline"] == headline]
+        worst = sorted(mine, key=lambda i: records[i]["improvement"][objective], reverse=True)[: settings.all_refine]
+        for i in worst:
+            problem = tasks[i].problem
+            points = [start_point(problem, [records[i]]), start_point(problem, [sources[headline]])]
+            labels = {**tasks[i].labels, "stage": STAGE_REFINE}
+            refine.append(ctx.task(labels, problem, settings.all_refine_budget, points))
+    return refine
+
+
+def _study_robustness(ctx: Context) -> list[dict]:
+    """Per vehicle: both damper bushes, the bush pairs (screened, the best refined), all parameters for J1, J3.
+
+    Every optimisation of a drawn vehicle starts from the base vehicle's
+    optimum of the same layouts (``bushes`` and ``all`` studies); its limits
+    are that vehicle's own default indices. The base vehicle and the first
+    ``full_screen_draws`` random draws screen every bush pair, the others
+    the ``shortlist`` pairs best for the base vehicle (each pair record
+    carries its ``base_rank``, so the first ones check the shortlist).
+    All-parameter designs keep the base vehicle's best layouts for J1 and
+    for J3 (their values are re-optimised, their layouts not searched again);
+    the ``all_refine`` vehicles with the smallest gain are refined again
+    with a larger budget.
+    """
+    settings = ROBUSTNESS_SETTINGS[ctx.profile_name]
+    bushes = _dependency(ctx, "bushes")
+    every = _dependency(ctx, "all")
+    pair_sources = best_by_pair(bushes, GROUP_PAIR)
+    ranking = _base_pair_ranking(bushes, ctx.layouts)
+    sources = {
+        "damper bushes, Jm": best_damper(bushes, BUSHES),
+        **{f"all parameters, {objective}": best(every, objective=objective) for objective in ("J1", "J3")},
+    }
+    groups = {"damper bushes, Jm": GROUP_ROBUST_DAMPER}
+    budgets = {"damper bushes, Jm": settings.damper}
+    first: list = []
+    screens: list[list[int]] = []
+    vehicles = _robustness_vehicles(ctx)
+    for draw, sample, eq7 in vehicles:
+
+        def task(headline, objective, lay, group, stage, budget, starts, extra=None, draw=draw, sample=sample, eq7=eq7):
+            problem = Problem(objective, dict(lay), 0.0, draw.params, ctx.road)
+            labels = {**_robust_labels(ctx, draw, sample, eq7, headline, lay, group, stage), **(extra or {})}
+            return ctx.task(labels, problem, budget, [start_point(problem, [src]) for src in starts])
+
+        for headline, source in sources.items():
+            objective = ROBUST_OBJECTIVES[headline]
+            lay = {slot: source[slot]["layout"] for slot in optimised_slots(source)}
+            group, budget = groups.get(headline, GROUP_ROBUST_ALL), budgets.get(headline, settings.all_parameters)
+            first.append(task(headline, objective, lay, group, STAGE_FULL, budget, [source, default_record()]))
+        every_pair = sample == "nominal" or (sample == "random" and draw.index <= settings.full_screen_draws)
+        screened = ranking if every_pair or settings.shortlist is None else ranking[: settings.shortlist]
+        screens.append([])
+        for g, y in screened:
+            lay = {"stator_bush": g, "rotor_bush": y}
+            extra = {"base_rank": ranking.index((g, y)) + 1, "every_pair": every_pair}
+            screens[-1].append(len(first))
+            starts = [pair_sources.get((g, y)), default_record()]
+            first.append(
+                task(
+                    "best bush pair, Jm",
+                    "Jm",
+                    lay,
+                    GROUP_ROBUST_PAIR,
+                    STAGE_SCREEN,
+                    settings.pair_screen,
+                    starts,
+                    extra,
+                )
+            )
+    records = ctx.run(first, f"{len(vehicles)} vehicles: damper bushes, all parameters, pair screen")
+    refine = _robust_all_refine(ctx, first, records, sources)
+    for mine in screens:
+        ranked = sorted((i for i in mine if records[i]["feasible"]), key=lambda i: records[i]["Jm"])
+        for i in ranked[: settings.refine_pairs]:
+            screened = first[i]
+            lay = screened.problem.layouts
+            source = pair_sources.get((lay["stator_bush"], lay["rotor_bush"]))
+            points = [start_point(screened.problem, [records[i]]), start_point(screened.problem, [source])]
+            labels = {**screened.labels, "stage": STAGE_REFINE}
+            refine.append(ctx.task(labels, screened.problem, settings.pair_refine, points))
+    return records + ctx.run(refine, f"{len(vehicles)} vehicles: refine the best pairs and the smallest gains")
+
+
 @dataclass(frozen=True)
 class Study:
     """One study of the catalogue.
@@ -722,6 +950,14 @@ CATALOGUE: dict[str, Study] = {
             _study_passive_bound,
             summary.summarise_passive_bound,
             "beyond the paper: the best positive-real biquadratic admittances against the best layouts",
+            beyond_paper=True,
+        ),
+        Study(
+            "robustness",
+            _study_robustness,
+            summary.summarise_robustness,
+            "beyond the paper: the headline optima re-found for vehicles drawn around the reconstructed Table 1",
+            _check_robustness_options,
             beyond_paper=True,
         ),
     )
@@ -885,6 +1121,12 @@ def run_study(
         ``["c", "b"]``), ``span`` (relative variation, 0 < span < 1;
         default the profile's ``spread``, 0.2) and ``grid`` (odd points per
         axis; default the profile's).
+        ``robustness``: ``vehicles`` (random draws, >= 1), ``consistent``
+        (further draws kept because they reproduce Eq. 7, >= 0),
+        ``candidates`` (at most this many further draws tried), ``span``
+        (0 < span < 1; default 0.15), ``draw_seed``, ``unsprung_total``
+        (``"kept"`` or ``"free"``); defaults from
+        :data:`~iwmlib.studies.profiles.ROBUSTNESS_SETTINGS`.
     dask : str or distributed.Client, optional
         Run the optimisations on a Dask cluster instead of joblib's
         processes: ``"local"`` (a ``LocalCluster`` of this machine), the

@@ -57,6 +57,19 @@ __all__ = [
     "nondominated",
     "knee",
     "pareto_front",
+    "GROUP_ROBUST_DAMPER",
+    "GROUP_ROBUST_PAIR",
+    "GROUP_ROBUST_ALL",
+    "ROBUST_HEADLINES",
+    "ROBUST_SAMPLES",
+    "RobustnessRecord",
+    "robust_headline_records",
+    "robust_distribution",
+    "robust_distributions",
+    "robust_pair_changes",
+    "robust_pair_margins",
+    "robust_shortlist_check",
+    "robust_correlations",
 ]
 
 #: Version of the study result files (:mod:`iwmlib.studies.store`) and of these records.
@@ -503,3 +516,201 @@ def bound_record(records: Iterable[Mapping], problem: str) -> dict:
         if rec.get("problem") == problem and rec.get("group") == GROUP_BOUND:
             return dict(rec)
     raise ValueError(f"no passive_bound record of problem {problem!r}")
+
+
+# the ``robustness`` study (beyond the paper): headline optima re-found for vehicles drawn around Table 1
+
+#: Record groups of the ``robustness`` study: both damper bushes; the inerter bush pairs; all parameters.
+GROUP_ROBUST_DAMPER = "robust damper"
+GROUP_ROBUST_PAIR = "robust pair"
+GROUP_ROBUST_ALL = "robust all"
+#: The paper's headline results the ``robustness`` study re-finds per vehicle:
+#: headline -> (its PAPER_RESULTS entry, the index minimised, its record group).
+ROBUST_HEADLINES: dict[str, tuple[str, str, str]] = {
+    "damper bushes, Jm": ("bushes.damper_both", "Jm", GROUP_ROBUST_DAMPER),
+    "best bush pair, Jm": ("bushes.inerter_best", "Jm", GROUP_ROBUST_PAIR),
+    "all parameters, J1": ("all.J1", "J1", GROUP_ROBUST_ALL),
+    "all parameters, J3": ("all.J3", "J3", GROUP_ROBUST_ALL),
+}
+#: Samples of vehicles: the base vehicle itself (draw 0); the random draws (an unconditional sample);
+#: further draws of the same stream kept only because they reproduce Eq. 7 (a sample of that subset).
+ROBUST_SAMPLES: tuple[str, ...] = ("nominal", "random", "eq7")
+
+
+class RobustnessRecord(StudyRecord):
+    """A record of the ``robustness`` study: a study record of one vehicle drawn around Table 1."""
+
+    headline: str  # a key of ROBUST_HEADLINES
+    draw: int  # 0: the base vehicle; 1, 2, ...: the drawn vehicles (params: its masses and stiffnesses)
+    sample: str  # one of ROBUST_SAMPLES
+    eq7_consistent: bool  # its default J1, J3, Jm round to the paper's Eq. 7 at two significant digits
+    factors: dict[str, float]  # drawn factor of each reconstructed Table 1 value [-]
+    span: float  # relative half-width of the draws (0.15 = +-15 %)
+    unsprung_total: str  # "kept" (masses rescaled to the stated total) or "free"
+    base_rank: int  # bush pairs only: rank of the pair for the base vehicle (1: its best pair)
+    every_pair: bool  # bush pairs only: this vehicle screened every pair (not only the shortlist)
+
+
+def robust_headline_records(records: Iterable[Mapping]) -> dict[int, dict[str, dict]]:
+    """Per draw, the best feasible record of each headline (``{draw: {headline: record}}``).
+
+    The best bush pair of a draw is the lowest Jm over every pair it
+    screened and refined; every record is a verified optimum (or the
+    default design, ``fallback: "default"``).
+    """
+    out: dict[int, dict[str, dict]] = {}
+    for rec in records:
+        headline = rec.get("headline")
+        if headline not in ROBUST_HEADLINES or not rec.get("feasible"):
+            continue
+        index = ROBUST_HEADLINES[headline][1]
+        mine = out.setdefault(rec["draw"], {})
+        if headline not in mine or rec[index] < mine[headline][index]:
+            mine[headline] = dict(rec)
+    return dict(sorted(out.items()))
+
+
+def robust_distribution(values: Sequence[float]) -> dict[str, float | int | None]:
+    """``n``, ``min``, ``q1``, ``median``, ``q3``, ``max`` of ``values`` (None for an empty sample)."""
+    import numpy as np
+
+    v = np.asarray(list(values), dtype=float)
+    if v.size == 0:
+        return {"n": 0, "min": None, "q1": None, "median": None, "q3": None, "max": None}
+    q = np.quantile(v, [0.0, 0.25, 0.5, 0.75, 1.0])
+    return {"n": int(v.size), **{k: float(x) for k, x in zip(("min", "q1", "median", "q3", "max"), q)}}
+
+
+def robust_distributions(records: Iterable[Mapping]) -> list[dict]:
+    """Per headline: the change [%] of the base vehicle and its distribution over the draws.
+
+    Returns
+    -------
+    list of dict
+        ``headline``, ``index``, ``paper`` (its PAPER_RESULTS entry),
+        ``nominal`` (change of draw 0 [%], None if missing), ``random``
+        (:func:`robust_distribution` of the random draws) and ``eq7`` (of
+        every draw, random or not, that reproduces Eq. 7 at two digits).
+    """
+    by_draw = robust_headline_records(records)
+    rows = []
+    for headline, (paper, index, _group) in ROBUST_HEADLINES.items():
+        found = [(draw, recs[headline]) for draw, recs in by_draw.items() if headline in recs]
+        nominal = [rec["improvement"][index] for draw, rec in found if draw == 0]
+        rows.append(
+            {
+                "headline": headline,
+                "index": index,
+                "paper": paper,
+                "nominal": nominal[0] if nominal else None,
+                "random": robust_distribution(
+                    [rec["improvement"][index] for _, rec in found if rec["sample"] == "random"]
+                ),
+                "eq7": robust_distribution(
+                    [rec["improvement"][index] for draw, rec in found if draw != 0 and rec["eq7_consistent"]]
+                ),
+            }
+        )
+    return rows
+
+
+def robust_pair_changes(records: Iterable[Mapping], reference: tuple[str, str]) -> dict:
+    """How often the best bush pair of a drawn vehicle differs from ``reference`` (G layout, Y layout).
+
+    Returns
+    -------
+    dict
+        ``draws`` (drawn vehicles with a best pair), ``changed`` (how many
+        of them have another best pair), ``winners`` (``"G=..., Y=..."`` to
+        the number of drawn vehicles it wins, most first) and ``eq7_draws``
+        / ``eq7_changed``, the same two counts over the Eq. 7-consistent draws.
+    """
+    pairs = {
+        draw: (recs[headline]["stator_bush"]["layout"], recs[headline]["rotor_bush"]["layout"], recs[headline])
+        for draw, recs in robust_headline_records(records).items()
+        for headline in ("best bush pair, Jm",)
+        if headline in recs and draw != 0
+    }
+    winners: dict[str, int] = {}
+    for g, y, _ in pairs.values():
+        label = case_label({"stator_bush": g, "rotor_bush": y})
+        winners[label] = winners.get(label, 0) + 1
+    eq7 = [(g, y) for g, y, rec in pairs.values() if rec["eq7_consistent"]]
+    return {
+        "draws": len(pairs),
+        "changed": sum((g, y) != tuple(reference) for g, y, _ in pairs.values()),
+        "winners": dict(sorted(winners.items(), key=lambda item: (-item[1], item[0]))),
+        "eq7_draws": len(eq7),
+        "eq7_changed": sum(pair != tuple(reference) for pair in eq7),
+    }
+
+
+def robust_pair_margins(records: Iterable[Mapping]) -> dict[int, float]:
+    """Per draw: how far the second-best bush pair is behind the best [percentage points of the Jm change]."""
+    best_of: dict[int, dict[tuple[str, str], float]] = {}
+    for rec in records:
+        if rec.get("headline") == "best bush pair, Jm" and rec.get("feasible"):
+            pair = (rec["stator_bush"]["layout"], rec["rotor_bush"]["layout"])
+            mine = best_of.setdefault(rec["draw"], {})
+            mine[pair] = min(mine.get(pair, float("inf")), rec["improvement"]["Jm"])
+    return {
+        draw: sorted(changes.values())[1] - sorted(changes.values())[0]
+        for draw, changes in sorted(best_of.items())
+        if len(changes) > 1
+    }
+
+
+def robust_correlations(records: Iterable[Mapping], names: Sequence[str]) -> dict[str, dict[str, float]]:
+    """Spearman rank correlation of each headline change with each vehicle parameter, over the random draws.
+
+    Parameters
+    ----------
+    records : iterable of dict
+        Records of the ``robustness`` study.
+    names : sequence of str
+        Vehicle parameters (e.g. :data:`iwmlib.parameters.RECONSTRUCTED`).
+
+    Returns
+    -------
+    dict
+        Headline -> parameter -> rank correlation in [-1, 1] (NaN where a
+        parameter does not vary or there are fewer than three draws).
+    """
+    import numpy as np
+
+    def ranks(x: np.ndarray) -> np.ndarray:
+        return np.argsort(np.argsort(x)).astype(float)
+
+    out: dict[str, dict[str, float]] = {}
+    by_draw = robust_headline_records(records)
+    for headline, (_, index, _) in ROBUST_HEADLINES.items():
+        recs = [r[headline] for r in by_draw.values() if headline in r and r[headline]["sample"] == "random"]
+        change = np.array([r["improvement"][index] for r in recs])
+        row = {}
+        for name in names:
+            value = np.array([r["params"][name] for r in recs])
+            if len(recs) < 3 or np.ptp(value) == 0 or np.ptp(change) == 0:
+                row[name] = float("nan")
+            else:
+                row[name] = float(np.corrcoef(ranks(value), ranks(change))[0, 1])
+        out[headline] = row
+    return out
+
+
+def robust_shortlist_check(records: Iterable[Mapping]) -> dict:
+    """Where the winning bush pair of each drawn vehicle that screened *every* pair ranks for the base vehicle.
+
+    Returns
+    -------
+    dict
+        ``ranks``: draw -> base-vehicle rank of its best pair (1: the base
+        vehicle's best); ``worst``: the largest of them (None if no such
+        draw). A shortlist of the base vehicle's best ``worst`` pairs or more
+        would have contained every winner of these draws.
+    """
+    ranks = {
+        draw: recs["best bush pair, Jm"]["base_rank"]
+        for draw, recs in robust_headline_records(records).items()
+        if draw != 0 and "best bush pair, Jm" in recs and recs["best bush pair, Jm"].get("every_pair")
+    }
+    return {"ranks": ranks, "worst": max(ranks.values()) if ranks else None}
