@@ -114,9 +114,14 @@ def sequential_polynomials(ev: BatchEvaluator, values) -> dict[str, np.ndarray]:
     polynomials()). iwmlib forms the same sums by one matrix product, which
     rounds differently in the last bits."""
     from iwmlib import polynomials as poly
+    from iwmlib.networks import rational
 
     by_slot, count = ev._values_by_slot(values)
-    PQ = ev._network_polys(by_slot, count)
+    PQ = {}
+    for slot in ev._polys["slots"]:  # u = s Y = P / Q of each slot (evaluate.js slotPolynomials())
+        p, q = rational(ev.trees[slot], by_slot[slot]) if slot in by_slot else ev.base[slot].rational()
+        P, Q = poly.cancel_common_s(np.concatenate([np.zeros(p.shape[:-1] + (1,)), p], axis=-1), np.asarray(q))
+        PQ[slot] = (np.broadcast_to(P, (count, P.shape[-1])), np.broadcast_to(Q, (count, Q.shape[-1])))
     out = {}
     for name in ("den", "acceleration", "tyre_force", "gap"):
         total = None

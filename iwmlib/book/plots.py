@@ -943,6 +943,8 @@ def plot_bound_admittances(records: Sequence[Mapping], f_hz=None, ncols: int = 3
         ax.legend(fontsize=7, loc="best")
     for ax in list(axes.flat)[len(panels) :]:
         ax.set_visible(False)
+    fig.tight_layout()
+    return fig
 
 
 # --------------------------------------------------------------------------
