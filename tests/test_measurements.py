@@ -57,5 +57,12 @@ def test_method_table_puts_both_methods_side_by_side():
     assert strut and strut[0][-2:] == ["–", "55"]
 
 
+def test_method_table_names_the_layouts_where_the_methods_differ():
+    fast, paper = _report("fast", 12.0, -99.1), _report("paper", 345.0, -98.1)
+    paper["studies"]["bushes"]["summary"][0]["case"] = "G=III-6, Y=III-7"
+    row = tables.method_comparison_table({"fast": fast, "paper": paper}).rows[0]
+    assert row[3:5] == ["−99.10 (G:I-1 Y:I-1)", "−98.10 (G=III-6, Y=III-7)"]
+
+
 def test_method_table_without_reports_is_empty():
     assert tables.method_comparison_table({}).rows == []

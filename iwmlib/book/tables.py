@@ -437,8 +437,9 @@ def method_comparison_table(reports: Mapping[str, Mapping], caption: str = "", n
     -------
     Table
         One row per (study, summary label): each method's change of the
-        optimised index [%] and the study's wall time [s] (shown on the
-        study's first row); a dash where a method has no such row.
+        optimised index [%] (with its layouts where the methods found
+        different ones) and the study's wall time [s] (shown on the study's
+        first row); a dash where a method has no such row.
     """
     methods = list(reports)
     studies: dict[str, None] = {}
@@ -456,12 +457,18 @@ def method_comparison_table(reports: Mapping[str, Mapping], caption: str = "", n
         if not labels:
             labels[("(no summary rows)", "")] = None
         for i, (label, index) in enumerate(labels):
-            cells = []
+            found = {}
             for m in methods:
                 match = [
                     r for r in (by_method[m] or {}).get("summary", []) if (r["label"], r["index"]) == (label, index)
                 ]
-                cells.append(_fmt_percent(match[0]["change_percent"]) if match else "–")
+                found[m] = match[0] if match else None
+            cases = {row.get("case") for row in found.values() if row}
+            cells = []
+            for m in methods:  # the layouts too, where the methods found different ones
+                row = found[m]
+                text = _fmt_percent(row["change_percent"]) if row else "–"
+                cells.append(f"{text} ({row['case']})" if row and len(cases) > 1 and row.get("case") else text)
             times = [
                 f"{by_method[m]['wall_s']:,.0f}" if (i == 0 and by_method[m]) else ("–" if i == 0 else "")
                 for m in methods
