@@ -171,7 +171,7 @@ def _notebook_results_dir(results: Path, root: Path) -> str:
 
 
 def build_book(book_dir: Path, log=print, builder: str = "html") -> None:
-    """``jupyter-book build -W -n --keep-going`` in ``book_dir`` (no execution).
+    """``jupyter-book build --all -W -n --keep-going`` in ``book_dir`` (no execution; every page rebuilt).
 
     The book's MathJax and widget renderer are put in place first
     (:func:`iwmlib.book.assets.prepare`; CDNs if they cannot be had), and the
@@ -182,7 +182,9 @@ def build_book(book_dir: Path, log=print, builder: str = "html") -> None:
     export_explorer(book_dir / "book" / "_static" / "live-explorer" / "generated" / "explorer-data.json")
     exe = Path(sys.executable).with_name("jupyter-book")
     command = [str(exe) if exe.exists() else (shutil.which("jupyter-book") or "jupyter-book")]
-    command += ["build", "-W", "-n", "--keep-going", "--builder", builder, str(book_dir)]
+    # --all: a page that glues numbers from chapters (the reproducibility page) does not change itself
+    # when only those chapters do, so an incremental Sphinx build would keep its old numbers
+    command += ["build", "--all", "-W", "-n", "--keep-going", "--builder", builder, str(book_dir)]
     log(f"[iwm reproduce] building the book: {' '.join(command)}")
     proc = subprocess.run(command, cwd=str(book_dir), capture_output=True, text=True)
     if proc.returncode != 0:
