@@ -147,11 +147,17 @@ BIQUADRATIC_BOUNDS: dict[str, tuple[float, float]] = {
     "d0": (1e-7, 1e8),
     "e": (1e-4, 1e8),
 }
+#: How the search evaluates a design the float route cannot certify (see
+#: :class:`~iwmlib.indices.BatchEvaluator`): ``"reject"`` scores it as
+#: infeasible; the reported optimum is re-evaluated exactly (:func:`_verify`).
+#: (Over the wide biquadratic bounds about a quarter of random designs are such;
+#: deciding each exactly, ~30 ms, would dominate the search.)
+SEARCH_FALLBACK = "reject"
 #: What defines the search of a biquadratic location (part of its problem's cache key): its bounds, and
-#: the fate of designs the float route cannot certify (rejected: see ``_Search``).
+#: the fate of designs the float route cannot certify (see ``_Search``).
 _BIQUADRATIC_SEARCH = {
     "bounds": {sym: list(pair) for sym, pair in BIQUADRATIC_BOUNDS.items()},
-    "uncertified": "reject",
+    "uncertified": SEARCH_FALLBACK,
     "at_lower_bound": 0.0,
 }
 
@@ -570,12 +576,6 @@ class _BudgetExhausted(Exception):
     pass
 
 
-#: How the search evaluates a design the float route cannot certify (see
-#: :class:`~iwmlib.indices.BatchEvaluator`): ``"reject"`` scores it as
-#: infeasible; the reported optimum is re-evaluated exactly (:func:`_verify`).
-SEARCH_FALLBACK = "reject"
-
-
 class _Search:
     """Evaluation of points of log10 space, constraint scores and the best candidate."""
 
@@ -584,16 +584,13 @@ class _Search:
         model = problem.model()
         self.with_jm_h2 = "Jm_H2" in (problem.objective, *problem.constraints)
         layouts = {slot: layout_tree(name) if name == BIQUADRATIC else name for slot, name in problem.layouts.items()}
-        # over the wide biquadratic bounds about a quarter of random designs have a mode the float route cannot
-        # certify; deciding each exactly (~30 ms) would dominate the search, so those are rejected (never feasible)
-        fallback = _BIQUADRATIC_SEARCH["uncertified"] if problem.has_biquadratic else SEARCH_FALLBACK
         self.evaluator = BatchEvaluator(
             model,
             layouts,
             problem.road,
             base=problem.base,
             with_jm_h2=self.with_jm_h2,
-            fallback=fallback,
+            fallback=SEARCH_FALLBACK,
         )
         self.names = self.evaluator.parameter_names
         variables = problem.variables

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["mul", "add", "scale", "cancel_common_s", "mirror"]
+__all__ = ["mul", "add", "scale", "trim", "cancel_common_s", "mirror"]
 
 
 def mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -42,6 +42,13 @@ def scale(a: np.ndarray, factor: float) -> np.ndarray:
     return a * np.asarray(factor, dtype=float)[..., None] ** np.arange(a.shape[-1])
 
 
+def trim(a: np.ndarray) -> np.ndarray:
+    """Drop the highest coefficients that are 0 for every polynomial of the batch (at least one is kept)."""
+    while a.shape[-1] > 1 and not a[..., -1].any():
+        a = a[..., :-1]
+    return a
+
+
 def cancel_common_s(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Cancel powers of s common to p and q, and drop all-zero leading terms.
 
@@ -50,11 +57,7 @@ def cancel_common_s(p: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarra
     """
     while p.shape[-1] > 1 and q.shape[-1] > 1 and not p[..., 0].any() and not q[..., 0].any():
         p, q = p[..., 1:], q[..., 1:]
-    while p.shape[-1] > 1 and not p[..., -1].any():
-        p = p[..., :-1]
-    while q.shape[-1] > 1 and not q[..., -1].any():
-        q = q[..., :-1]
-    return p, q
+    return trim(p), trim(q)
 
 
 def mirror(a: np.ndarray) -> np.ndarray:

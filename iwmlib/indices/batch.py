@@ -186,7 +186,7 @@ CONVERGED_RTOL = 1e-11
 
 
 def _pq_weights(p_map: np.ndarray, q_map: np.ndarray) -> np.ndarray:
-    """Weights [Q | P] of u = s Y = s p / q from the maps of p and q (rows: features).
+    """Weights [Q | P] of u = s Y = s p / q from the maps of p and q (rows: features, or designs).
 
     P = s p; powers of s common to every row of P and Q are cancelled and
     trailing all-zero columns dropped; both are zero-padded to one length.
@@ -316,9 +316,9 @@ class BatchEvaluator:
         )
         # element trees (springs, dampers, inerters, each symbol once) are checked as one array
         self._checked_at_once = all(monomial_maps(tree) is not None for tree in self.trees.values())
+        self._removable = {slot: removable_symbols(tree) for slot, tree in self.trees.items()}
         self._removable_columns = np.array(
-            [name.split(".")[1] in removable_symbols(self.trees[name.split(".")[0]]) for name in self.parameter_names],
-            dtype=bool,
+            [name.split(".")[1] in self._removable[name.split(".")[0]] for name in self.parameter_names], dtype=bool
         )
         self._polys = multilinear_transfer_polynomials(self.model)
         self.has_gap = "gap" in self._polys
@@ -330,8 +330,8 @@ class BatchEvaluator:
         self._weights_cache: dict[tuple, object] = {}
         self._combined_cache: dict[tuple, tuple[np.ndarray, dict[str, slice]]] = {}
 
-    #: Designs evaluated together; bounds the memory of the Jm sum and keeps
-    #: the work arrays in cache.
+    #: Designs evaluated together; bounds the memory of the work arrays
+    #: (the outer product of the slots' features and the polynomials).
     chunk_size = 2048
 
     # ------------------------------------------------------------------
@@ -410,7 +410,7 @@ class BatchEvaluator:
             return np.ones((count, 1)), self._weights_cache[key], key
         values = by_slot[slot]
         tree = self.trees[slot]
-        zeros = frozenset(sym for sym in removable_symbols(tree) if not values[sym].any())
+        zeros = frozenset(sym for sym in self._removable[slot] if not values[sym].any())
         key = (slot, zeros)
         if key not in self._weights_cache:
             maps = monomial_maps(tree, zeros)
@@ -419,19 +419,10 @@ class BatchEvaluator:
         if cached is not None:
             names, weights = cached
             return monomials(names, values, (count,)), weights, key
-        p, q = rational(tree, values)  # a custom tree with a repeated symbol
-        P = np.concatenate([np.zeros((count, 1)), np.broadcast_to(p, (count, p.shape[-1]))], axis=-1)
-        Q = np.broadcast_to(q, (count, q.shape[-1]))
-        P, Q = poly.cancel_common_s(P, Q)
-        L = max(P.shape[-1], Q.shape[-1])
-        features = np.zeros((count, 2 * L))
-        features[:, : Q.shape[-1]] = Q
-        features[:, L : L + P.shape[-1]] = P
-        return features, np.eye(2 * L), (slot, "direct", L)
-
-    def _combine_tensor(self, lengths: tuple[int, ...]) -> tuple[np.ndarray, dict[str, slice]]:
-        """The fixed trilinear map from the slots' (Q, P) coefficients to D and N (see :func:`_combine_tensor`)."""
-        return _combine_tensor(self.model, lengths)
+        p, q = rational(tree, values)  # a custom tree with a repeated symbol: its coefficients are the features
+        features = _pq_weights(np.broadcast_to(p, (count, p.shape[-1])), np.broadcast_to(q, (count, q.shape[-1])))
+        width = features.shape[-1]
+        return features, np.eye(width), (slot, "direct", width)
 
     def polynomials(self, values) -> dict[str, np.ndarray]:
         """Ascending coefficients of D(s) and each output's N(s), shape (N, .).
@@ -457,10 +448,7 @@ class BatchEvaluator:
         flat = outer @ combined
         out = {}
         for name, cols in columns.items():
-            c = flat[:, cols]
-            while c.shape[-1] > 1 and not c[:, -1].any():  # zero for every design (a direct slot's padding)
-                c = c[:, :-1]
-            out[name] = c
+            out[name] = poly.trim(flat[:, cols])  # also zero for every design: a direct slot's padding
         if errors:
             bound = COEFFICIENT_ROUNDING * (np.abs(outer) @ np.abs(combined))
             for name, cols in columns.items():
@@ -471,21 +459,16 @@ class BatchEvaluator:
         """The map from the outer product of the slots' features to every output coefficient.
 
         The product of the slots' weight matrices (Kronecker) with the
-        trilinear map of :meth:`_combine_tensor`; the columns of each output
+        trilinear map of :func:`_combine_tensor`; the columns of each output
         end at its last coefficient that is not structurally zero.
         """
-        tensor, columns = self._combine_tensor(tuple(w.shape[-1] // 2 for w in weights))
+        tensor, columns = _combine_tensor(self.model, tuple(w.shape[-1] // 2 for w in weights))
         kron = weights[0]
         for w in weights[1:]:
             kron = np.kron(kron, w)
         combined = kron @ tensor
-        trimmed = {}
-        for name, cols in columns.items():
-            stop = cols.stop
-            while stop - cols.start > 1 and not combined[:, stop - 1].any():
-                stop -= 1
-            trimmed[name] = slice(cols.start, stop)
-        return combined, trimmed
+        widths = {name: poly.trim(combined[:, cols]).shape[-1] for name, cols in columns.items()}
+        return combined, {name: slice(cols.start, cols.start + widths[name]) for name, cols in columns.items()}
 
     def __call__(self, values) -> BatchIndices:
         """Indices of the batch.
