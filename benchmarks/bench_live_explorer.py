@@ -32,7 +32,8 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests" / "book"))  # test_live_explorer
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))  # the helpers beside conftest.py
 from live_explorer_site import CHROMIUM, CHROMIUM_ARGS, block_remote, build_site
 
 # III-5 everywhere has degree 16 and nearly undamped k-b modes (exact fallback);

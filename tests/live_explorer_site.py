@@ -1,4 +1,4 @@
-"""Helpers of tests/test_live_explorer.py: a minimal static site of the live explorer page, and Chromium.
+"""Helpers of tests/book/test_live_explorer.py: a minimal static site of the live explorer page, and Chromium.
 
 The site has the layout of the built book, ``<root>/book/live-explorer.html``
 beside ``<root>/_static/live-explorer/``: the page is the raw HTML block of

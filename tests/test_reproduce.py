@@ -107,20 +107,6 @@ def test_validate_parameters_converts_and_refuses():
         nb_parameters.validate_parameters({"speed_kmh": "fast"}, declared, "x")
 
 
-def test_chapters_start_longest_first(tmp_path):
-    """Recorded durations order the chapters longest first; a chapter without one (a fresh build) goes
-    before them, the later chapters first; a broken copy counts as unrecorded."""
-    from iwmlib.book.pipeline import longest_first
-
-    book = chapters.CHAPTERS[:4]
-    durations = {book[0].stem: 3.0, book[1].stem: 9.0}
-    for ch in book[:2]:
-        (tmp_path / ch.filename).write_text(json.dumps({"metadata": {"papermill": {"duration": durations[ch.stem]}}}))
-    (tmp_path / book[2].filename).write_text("{not json")
-    assert [ch.stem for ch in longest_first(book, tmp_path)] == [book[3].stem, book[2].stem, book[1].stem, book[0].stem]
-    assert [ch.stem for ch in longest_first(book, tmp_path / "none")] == [ch.stem for ch in reversed(book)]
-
-
 @pytest.mark.parametrize(
     "argv, message",
     [
