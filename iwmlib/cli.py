@@ -293,7 +293,7 @@ def _setup_optimise(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("study", metavar="STUDY", help=f"one of: {', '.join(STUDIES)}")
     p.add_argument("--profile", choices=PROFILES, default="quick", action=_Once, help="budgets (default quick)")
-    from .optimise import METHODS
+    from .optimise.problem import METHODS
 
     p.add_argument("--method", choices=METHODS, default=None, action=_Once, help="optimiser (default fast)")
     p.add_argument("--seed", type=int, default=0, action=_Once, help="random seed (default 0)")

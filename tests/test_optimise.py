@@ -1,13 +1,24 @@
-"""The optimiser: input validation, known optima, constraints, reproducibility."""
+"""The optimiser end to end: its input checks, known optima, constraints, reproducibility, the record.
+
+The checks of a problem's inputs are in ``tests/optimise/test_problem.py``, the choice of the reported design in
+``tests/optimise/test_verify.py``.
+"""
 
 import math
 
 import pytest
 
 import iwmlib
-import iwmlib.optimise as opt
 from iwmlib import Design, Road, VehicleParameters, absorber, evaluate, iwm_model
-from iwmlib.optimise import Bounds, Budget, Problem, design_from_record, optimise, start_point_from_record
+from iwmlib.optimise import (
+    CROSSCHECK_RTOL,
+    Bounds,
+    Budget,
+    Problem,
+    design_from_record,
+    optimise,
+    start_point_from_record,
+)
 
 SMALL = Budget(population=6, generations=20, local_evaluations=300, local_starts=1)
 
@@ -49,74 +60,6 @@ RECORD_KEYS = {
 
 # --------------------------------------------------------------------------
 # inputs
-
-
-def test_bounds_defaults():
-    b = Bounds()
-    assert b.k == (1e2, 1e8) and b.c == (1e1, 1e6) and b.b == (1e-1, 1e5)
-    assert b.log10("c") == (1.0, 6.0)
-
-
-@pytest.mark.parametrize(
-    "kwargs, message",
-    [
-        ({"k": (0.0, 1e8)}, "lower bound of k must be positive"),
-        ({"c": (-1.0, 10.0)}, "lower bound of c must be positive"),
-        ({"b": (1.0, float("inf"))}, "upper bound of b must be finite"),
-        ({"b": (1.0, float("nan"))}, "upper bound of b must be finite"),
-        ({"c": (1e3, 1e3)}, "need low < high"),
-        ({"k": (1e6, 1e3)}, "need low < high"),
-        ({"k": (1.0, 2.0, 3.0)}, "must be a pair"),
-        ({"k": 5.0}, "must be a pair"),
-        ({"c": ("a", 1.0)}, "must be a number"),
-    ],
-)
-def test_bad_bounds(kwargs, message):
-    with pytest.raises(ValueError, match=message):
-        Bounds(**kwargs)
-
-
-@pytest.mark.parametrize("field", ["population", "generations", "local_evaluations", "local_starts"])
-@pytest.mark.parametrize("value", [0, -3, 2.5, True, "10"])
-def test_bad_budget(field, value):
-    with pytest.raises(ValueError, match=f"budget {field} must be a positive integer"):
-        Budget(**{field: value})
-
-
-@pytest.mark.parametrize(
-    "args, kwargs, message",
-    [
-        (("J4", {"strut": "I-1"}), {}, "unknown objective 'J4'"),
-        (("J1", {"wheel": "I-1"}), {}, "unknown absorber location 'wheel'"),
-        (("J1", {"strut": "III-9"}), {}, "unknown layout 'III-9'"),
-        (("J1", {}), {}, "non-empty mapping"),
-        (("J1", {"strut": "I-1"}), {"relaxation": -0.1}, "relaxation must be a finite number >= 0"),
-        (("J1", {"strut": "I-1"}), {"relaxation": float("nan")}, "relaxation must be a finite number >= 0"),
-        (("J1", {"strut": "I-1"}), {"relaxation": "a lot"}, "relaxation must be a number"),
-        (("Jm", {"strut": "I-1"}), {"relaxation": 0.5}, "must be 0 when the objective is Jm"),
-        (("Jm", {"strut": "I-1"}), {"relaxation": None}, "must be 0 when the objective is Jm"),
-        (("J1", {"strut": "I-1"}), {"params": {"m1": 3}}, "params must be a VehicleParameters"),
-        (("J1", {"strut": "I-1"}), {"jm_h2_relaxation": -1.0}, "jm_h2_relaxation must be a finite number >= 0"),
-        (("J1", {"strut": "I-1"}), {"jm_h2_relaxation": True}, "jm_h2_relaxation must be a finite number"),
-        (("Jm_H2", {"strut": "I-1"}), {"jm_h2_relaxation": 0.0}, "must be None when the objective is Jm_H2"),
-        (("J1", {"strut": "I-1"}), {"limit_factors": {"J1": 0.5}}, "'J1' is not an index other than the objective"),
-        (("J1", {"strut": "I-1"}), {"limit_factors": {"Jm": 0.0}}, "the factor of Jm must be a positive finite"),
-        (("J1", {"strut": "I-1"}), {"limit_factors": [("Jm", 1.0)]}, "limit_factors must be a mapping"),
-    ],
-)
-def test_bad_problem(args, kwargs, message):
-    with pytest.raises(ValueError, match=message):
-        Problem(*args, **kwargs)
-
-
-def test_problem_variables_fix_the_parallel_spring():
-    p = Problem("Jm", {"rotor_bush": "III-8", "stator_bush": "III-1", "strut": "III-2"})
-    assert list(p.layouts) == ["strut", "stator_bush", "rotor_bush"]  # SLOTS order
-    assert p.fixed == {"stator_bush.k": 0.0, "rotor_bush.k": 0.0}
-    assert "stator_bush.k" not in p.variables and "strut.k" in p.variables
-    assert p.constraints == ("J1", "J3")
-    assert Problem("J1", {"strut": "I-1"}, None).constraints == ("J3",)
-    assert Problem("J3", {"strut": "I-1"}, 0.2).constraints == ("J1", "Jm")
 
 
 def test_bad_method_seed_and_start_point():
@@ -220,7 +163,7 @@ def test_reported_result_meets_constraints_independently(objective, layouts, rel
                 assert getattr(again, index) <= limit
     assert rec["feasible"] and all(s >= 0 for s in rec["slacks"].values())
     assert set(rec["slacks"]) == set(problem.constraints)
-    assert rec["crosscheck_rel_diff"] < opt.CROSSCHECK_RTOL
+    assert rec["crosscheck_rel_diff"] < CROSSCHECK_RTOL
     assert rec[objective] == getattr(evaluate(res.design), objective)
 
 
@@ -237,7 +180,7 @@ def test_full_band_gap_as_objective_and_as_constraint():
     assert held.constraints == ("J1", "J3", "Jm_H2") and held.as_dict()["jm_h2_relaxation"] == 0.0
     rec = optimise(held, "fast", SMALL).record
     assert rec["limits"]["Jm_H2"] == default.Jm_H2 and rec["Jm_H2"] <= default.Jm_H2 and rec["feasible"]
-    assert rec["crosscheck_rel_diff"] < opt.CROSSCHECK_RTOL
+    assert rec["crosscheck_rel_diff"] < CROSSCHECK_RTOL
     # the paper's problems keep their inputs, hence their cache keys
     assert "jm_h2_relaxation" not in Problem("Jm", bushes).as_dict()
     assert "limit_factors" not in Problem("Jm", bushes).as_dict()
@@ -253,28 +196,6 @@ def test_limit_factors_set_epsilon_constraints():
     # a limit the strut alone cannot reach: the default design is reported, and marked infeasible
     rec = optimise(Problem("J1", {"strut": "III-4"}, limit_factors={"Jm": 0.5}), "fast", SMALL).record
     assert rec["fallback"] == "default" and not rec["feasible"]
-
-
-def test_infeasible_best_is_never_reported(monkeypatch):
-    """If the independent check rejects the optimum, the default design is reported."""
-    real = opt._verify
-
-    def reject(problem, design, limits):
-        indices, disagreement, ok = real(problem, design, limits)
-        return indices, disagreement, ok and design == Design()
-
-    monkeypatch.setattr(opt, "_verify", reject)
-    rec = optimise(Problem("Jm", {"stator_bush": "I-1", "rotor_bush": "I-1"}), "fast", SMALL).record
-    assert rec["fallback"] == "default" and rec["feasible"]
-    assert rec["improvement"]["Jm"] == 0.0 and rec["stator_bush"] == {"layout": "I-1", "c": 1000.0}
-
-
-def test_never_worse_than_the_default():
-    """A search too short to beat the default reports the default design, and says so."""
-    problem = Problem("Jm", {"stator_bush": "I-1", "rotor_bush": "I-1"})
-    rec = optimise(problem, "paper", Budget(population=4, generations=2, local_evaluations=10)).record
-    assert rec["fallback"] == "default" and rec["improvement"]["Jm"] == 0.0
-    assert rec["search_best"] is None or rec["search_best"] > rec["default"]["Jm"]
 
 
 def test_record_format():

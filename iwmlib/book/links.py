@@ -30,7 +30,7 @@ EXPLORER_PAGE = "../live-explorer.html"
 def _design(design: Design | Mapping) -> Design:
     if isinstance(design, Design):
         return design
-    from ..optimise import design_from_record
+    from ..optimise.space import design_from_record
 
     return design_from_record(design)
 

@@ -88,7 +88,7 @@ from ..networks import (
     removable_symbols,
     symbols,
 )
-from ..optimise import Bounds
+from ..optimise.problem import Bounds
 from ..parameters import VehicleParameters
 from ..quantities import ELEMENT_RANGE, SLOT_SYMBOLS, SLOTS
 from ..road import Road

@@ -894,7 +894,7 @@ def sensitivity_panels(records: Mapping[str, Mapping], cases: Sequence[str], let
 
 def _absorber_admittance(entry: Mapping, s: np.ndarray) -> np.ndarray:
     """Y(s) [N s/m] of an absorber record (a layout or a biquadratic)."""
-    from ..optimise import design_from_record
+    from ..optimise.space import design_from_record
 
     record = {**Design().as_record(), "strut": dict(entry)}
     return design_from_record(record)["strut"].admittance(s)

@@ -27,7 +27,7 @@ from .. import studies
 from .._validation import check_seed
 from ..model import LumpedModel, iwm_model
 from ..networks import LAYOUTS
-from ..optimise import METHODS
+from ..optimise.problem import METHODS
 from ..paper import PAPER_RESULTS
 from ..parameters import VehicleParameters
 from ..quantities import DEFAULT_KAPPA, DEFAULT_SPEED_KMH

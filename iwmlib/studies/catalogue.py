@@ -68,17 +68,10 @@ from ..cache import cache_key
 from ..indices import BatchEvaluator, evaluate
 from ..model import Design, iwm_model
 from ..networks import BIQUADRATIC, LAYOUTS, biquadratic_absorber, layout_biquadratic
-from ..optimise import (
-    BIQUADRATIC_VARIABLES,
-    CROSSCHECK_RTOL,
-    INDEX_NAMES,
-    METHODS,
-    Problem,
-    algorithm_settings,
-    biquadratic_at_bounds,
-    derived_fields,
-    design_from_record,
-)
+from ..optimise.methods import algorithm_settings
+from ..optimise.problem import BIQUADRATIC_VARIABLES, INDEX_NAMES, METHODS, Problem
+from ..optimise.space import biquadratic_at_bounds, design_from_record
+from ..optimise.verify import CROSSCHECK_RTOL, derived_fields
 from ..paper import PAPER_DEFAULT, matches_benchmark, round_significant
 from ..parameters import (
     UNSPRUNG_TOTALS,

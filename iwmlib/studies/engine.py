@@ -27,20 +27,10 @@ from typing import Any
 from ..cache import JsonCache, cache_key
 from ..indices import IllConditionedWarning, evaluate
 from ..model import Design, iwm_model
-from ..optimise import (
-    CROSSCHECK_RTOL,
-    INDEX_NAMES,
-    SCHEMA_VERSION,
-    Budget,
-    Problem,
-    algorithm_settings,
-    crosscheck,
-    derived_fields,
-    design_from_record,
-    optimise,
-    problem_limits,
-    start_point_from_record,
-)
+from ..optimise.methods import SCHEMA_VERSION, algorithm_settings
+from ..optimise.problem import INDEX_NAMES, Budget, Problem, problem_limits
+from ..optimise.space import design_from_record, start_point_from_record
+from ..optimise.verify import CROSSCHECK_RTOL, crosscheck, derived_fields, optimise
 from ..parameters import VehicleParameters
 from ..road import Road
 from .cluster import dask_backend

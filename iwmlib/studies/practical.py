@@ -30,7 +30,9 @@ from collections.abc import Callable, Mapping, Sequence
 from ..indices import evaluate
 from ..model import Design, iwm_model
 from ..networks import LAYOUTS, NONIDEAL, PARASITIC_SYMBOLS, absorber, symbols
-from ..optimise import Bounds, Budget, Problem, derived_fields, design_from_record, problem_limits
+from ..optimise.problem import Bounds, Budget, Problem, problem_limits
+from ..optimise.space import design_from_record
+from ..optimise.verify import derived_fields
 from .engine import Context, default_record, start_point
 from .records import STAGE_FULL, best, best_by_pair, case_label
 

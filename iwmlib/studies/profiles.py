@@ -6,7 +6,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from ..networks import LAYOUTS
-from ..optimise import Budget
+from ..optimise.problem import Budget
 from .records import PARETO_STRUT, STAGE_REFINE, STAGE_SCREEN, STAGE_SHORTLIST
 
 __all__ = ["PROFILES", "PROFILE_SETTINGS", "Profile", "Stage", "RobustnessSettings", "ROBUSTNESS_SETTINGS"]

@@ -8,7 +8,7 @@ import numpy as np
 
 from ...indices import evaluate
 from ...model import Design, LumpedModel
-from ...optimise import design_from_record
+from ...optimise.space import design_from_record
 from ...quantities import INDICES, SLOT_SYMBOLS, SLOTS
 from ...road import Road, RoadProfile, bump_profile, step_profile
 from ...studies.practical import CAPS, HEADLINES, best_capped, best_nonideal

@@ -1,4 +1,4 @@
-"""Every point of every search space is scored, never raises (issue 15, the full-profile crash).
+"""iwmlib.optimise.search: every point of every search space is scored, never raises (issue 15, the full-profile crash).
 
 The search of a biquadratic location maps a quantity at its lower bound to
 exactly 0; with a2, a0 and e all there the admittance is Y = 0, which is no
