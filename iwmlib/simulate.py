@@ -329,6 +329,144 @@ def _white_rms(ss: StateSpace, road: Road) -> dict[str, float]:
     return {name: road.h2_scale * math.sqrt(v) for name, v in h2.items()}
 
 
+def _discretised(ss: StateSpace, fs: float, method: str) -> tuple[np.ndarray, np.ndarray, _Modal | None]:
+    """(Ad, Bd) of :func:`zoh_discretise` and their modal form (None for ``method="dlsim"``).
+
+    Parameters
+    ----------
+    ss : StateSpace
+        The design's state-space model.
+    fs : float
+        Sample rate [Hz].
+    method : {"auto", "modal", "dlsim"}
+        As in :func:`simulate`; ``"modal"`` raises ``ValueError`` if the
+        eigenvectors are ill-conditioned.
+    """
+    Ad, Bd = zoh_discretise(ss, fs)
+    modal = _Modal(Ad, Bd) if method != "dlsim" else None
+    if method == "modal" and not modal.ok:
+        raise ValueError("the modal recursion is ill-conditioned for this design; use method='dlsim' or 'auto'")
+    return Ad, Bd, modal
+
+
+def _initial_state(
+    initial_state, n: int, road_profile: RoadProfile, stable: bool, P: np.ndarray | None, seed: int | None
+) -> np.ndarray:
+    """x(0) of :func:`simulate` (its ``initial_state`` and ``seed``), n states.
+
+    Parameters
+    ----------
+    initial_state : {"zero", "stationary"} or array_like
+        As in :func:`simulate`.
+    n : int
+        Number of states of the design.
+    road_profile : RoadProfile
+        The simulated road (its ``road`` and ``seed`` give the stationary draw).
+    stable : bool
+        Whether the design is asymptotically stable.
+    P : ndarray or None
+        Stationary state covariance of the ZOH simulation (:func:`stationary_covariance`), None if not computed.
+    seed : int or None
+        Seed of the stationary draw, as in :func:`simulate`.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        The initial state.
+    """
+    road = road_profile.road
+    if isinstance(initial_state, str):
+        if initial_state == "zero":
+            x0 = np.zeros(n)
+        elif initial_state == "stationary":
+            if road is None:
+                raise ValueError("initial_state='stationary' needs a random road profile (road_profile.road is None)")
+            if not stable:
+                raise ValueError("the design is not asymptotically stable: it has no stationary state")
+            if seed is None:
+                rng = np.random.default_rng(None if road_profile.seed is None else [road_profile.seed, 1])
+            else:
+                rng = np.random.default_rng(seed)
+            w, U = np.linalg.eigh(P)
+            x0 = U @ (np.sqrt(np.clip(w, 0.0, None)) * rng.standard_normal(n))
+        else:
+            raise ValueError(f"unknown initial_state {initial_state!r}; use 'zero', 'stationary' or an array")
+    else:
+        x0 = np.asarray(initial_state, dtype=float)
+        if x0.shape != (n,) or not np.all(np.isfinite(x0)):
+            raise ValueError(f"initial_state must be {n} finite numbers for this design, got shape {x0.shape}")
+    return x0
+
+
+def _warn_if_undersampled(ss: StateSpace, road: Road, P: np.ndarray, fs: float) -> None:
+    """The sampling warning of :func:`simulate`: an output whose expected ZOH RMS falls short of its index.
+
+    The warning is attributed to the caller of :func:`simulate` (``stacklevel=3``).
+
+    Parameters
+    ----------
+    ss : StateSpace
+        The design's state-space model.
+    road : Road
+        The random road (speed [m/s], roughness [m^3/cycle]).
+    P : ndarray
+        Stationary state covariance of the ZOH simulation at ``fs`` (:func:`stationary_covariance`).
+    fs : float
+        Sample rate [Hz].
+    """
+    white = _white_rms(ss, road)
+    zoh = np.sqrt(np.maximum(np.einsum("ij,jk,ik->i", ss.C, P, ss.C), 0.0))
+    for name, value in zip(ss.outputs, zoh):
+        shortfall = 1.0 - value / white[name]
+        if shortfall > SAMPLING_TOLERANCE:
+            warnings.warn(
+                f"fs = {fs:g} Hz is low for this design: the held road velocity is not white near fs/2, "
+                f"and the expected RMS of {name} is {100 * shortfall:.2f} % below its white-noise index; "
+                "raise fs",
+                RuntimeWarning,
+                stacklevel=3,
+            )
+
+
+def _recursion(
+    ss: StateSpace,
+    Ad: np.ndarray,
+    Bd: np.ndarray,
+    modal: _Modal | None,
+    road_profile: RoadProfile,
+    x0: np.ndarray,
+    return_states: bool,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """The discrete recursion of :func:`simulate`: outputs (n_outputs, N), and the states (n, N) if asked.
+
+    Modal ``lfilter`` where ``modal`` is usable, else :func:`scipy.signal.dlsim`.
+
+    Parameters
+    ----------
+    ss : StateSpace
+        The design's state-space model (its C and outputs).
+    Ad, Bd : ndarray
+        The ZOH-discretised system (:func:`zoh_discretise`) at the profile's fs.
+    modal : _Modal or None
+        Modal form of (Ad, Bd), None for ``method="dlsim"``.
+    road_profile : RoadProfile
+        Road velocity samples [m/s] and their sample rate fs [Hz].
+    x0 : ndarray
+        Initial state.
+    return_states : bool
+        Keep the state trajectory.
+    """
+    fs = road_profile.fs
+    u = road_profile.velocity
+    if modal is not None and modal.ok:
+        y, X = modal.run(u, x0, ss.C, return_states)
+    else:
+        D = np.zeros((ss.C.shape[0], 1))
+        _, yout, xout = scipy.signal.dlsim((Ad, Bd, ss.C, D, 1.0 / fs), u[:, None], x0=x0)
+        y, X = yout.T, (xout.T if return_states else None)
+    return y, X
+
+
 def simulate(
     design: Design | None = None,
     model: LumpedModel | None = None,
@@ -406,61 +544,14 @@ def simulate(
         warnings.warn(
             "the design is not asymptotically stable: its response grows without bound", RuntimeWarning, stacklevel=2
         )
-    Ad, Bd = zoh_discretise(ss, fs)
-    modal = _Modal(Ad, Bd) if method != "dlsim" else None
-    if method == "modal" and not modal.ok:
-        raise ValueError("the modal recursion is ill-conditioned for this design; use method='dlsim' or 'auto'")
+    Ad, Bd, modal = _discretised(ss, fs, method)
     road = road_profile.road
-    P = None
-    if (
-        road is not None
-        and stable
-        and (check_sampling or (isinstance(initial_state, str) and initial_state == "stationary"))
-    ):
-        P = _covariance(Ad, Bd, road_velocity_variance(road, fs), modal)
-
-    if isinstance(initial_state, str):
-        if initial_state == "zero":
-            x0 = np.zeros(n)
-        elif initial_state == "stationary":
-            if road is None:
-                raise ValueError("initial_state='stationary' needs a random road profile (road_profile.road is None)")
-            if not stable:
-                raise ValueError("the design is not asymptotically stable: it has no stationary state")
-            if seed is None:
-                rng = np.random.default_rng(None if road_profile.seed is None else [road_profile.seed, 1])
-            else:
-                rng = np.random.default_rng(seed)
-            w, U = np.linalg.eigh(P)
-            x0 = U @ (np.sqrt(np.clip(w, 0.0, None)) * rng.standard_normal(n))
-        else:
-            raise ValueError(f"unknown initial_state {initial_state!r}; use 'zero', 'stationary' or an array")
-    else:
-        x0 = np.asarray(initial_state, dtype=float)
-        if x0.shape != (n,) or not np.all(np.isfinite(x0)):
-            raise ValueError(f"initial_state must be {n} finite numbers for this design, got shape {x0.shape}")
-
+    wanted = check_sampling or (isinstance(initial_state, str) and initial_state == "stationary")
+    P = _covariance(Ad, Bd, road_velocity_variance(road, fs), modal) if road is not None and stable and wanted else None
+    x0 = _initial_state(initial_state, n, road_profile, stable, P, seed)
     if check_sampling and P is not None:
-        white = _white_rms(ss, road)
-        zoh = np.sqrt(np.maximum(np.einsum("ij,jk,ik->i", ss.C, P, ss.C), 0.0))
-        for name, value in zip(ss.outputs, zoh):
-            shortfall = 1.0 - value / white[name]
-            if shortfall > SAMPLING_TOLERANCE:
-                warnings.warn(
-                    f"fs = {fs:g} Hz is low for this design: the held road velocity is not white near fs/2, "
-                    f"and the expected RMS of {name} is {100 * shortfall:.2f} % below its white-noise index; "
-                    "raise fs",
-                    RuntimeWarning,
-                    stacklevel=2,
-                )
-
-    u = road_profile.velocity
-    if modal is not None and modal.ok:
-        y, X = modal.run(u, x0, ss.C, return_states)
-    else:
-        D = np.zeros((ss.C.shape[0], 1))
-        _, yout, xout = scipy.signal.dlsim((Ad, Bd, ss.C, D, 1.0 / fs), u[:, None], x0=x0)
-        y, X = yout.T, (xout.T if return_states else None)
+        _warn_if_undersampled(ss, road, P, fs)
+    y, X = _recursion(ss, Ad, Bd, modal, road_profile, x0, return_states)
     out = dict(zip(ss.outputs, y))
     return Response(
         t=road_profile.t,
