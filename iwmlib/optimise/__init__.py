@@ -10,7 +10,7 @@ raised by a fraction (``relaxation``) or removed (``relaxation=None``).
 * The parallel springs k2, k31, k32 are not variables (static stiffness is
   unchanged); layouts III-1 and III-8, whose spring is in parallel with the
   whole network, have that spring fixed to 0 (removed).
-* Two methods share one interface (:func:`optimise`):
+* Two methods share one interface (:func:`~iwmlib.optimise.optimise`):
 
   ``"paper"``
       the paper's cascade: particle swarm (pymoo PSO) from log-spaced

@@ -167,7 +167,7 @@ def derived_fields(values: Mapping[str, float], default: Mapping[str, float], li
     ----------
     values : mapping of str to float
         The record's indices: J1 [m/s^2], J3 [N], Jm and Jm_H2 [m], J1_Wk
-        [m/s^2] and J2 [m] (every one of :data:`INDEX_NAMES`).
+        [m/s^2] and J2 [m] (every one of :data:`~iwmlib.optimise.problem.INDEX_NAMES`).
     default : mapping of str to float
         The same indices of the default design.
     limits : mapping of str to float

@@ -248,7 +248,7 @@ def jm_h2_check(record: Mapping, params: VehicleParameters, road: Road) -> dict:
 
     The second method is the state-space route (Lyapunov equation,
     :func:`iwmlib.indices.evaluate` with ``method="state-space"``). Where it
-    disagrees by more than :data:`~iwmlib.optimise.CROSSCHECK_RTOL` (its
+    disagrees by more than :data:`~iwmlib.optimise.verify.CROSSCHECK_RTOL` (its
     float64 solve loses digits when the gap response nearly cancels, i.e.
     on the very designs with a tiny Jm_H2), the H2 norm of the same gap
     transfer function is also solved in exact rational arithmetic, which
