@@ -68,17 +68,10 @@ from ..cache import cache_key
 from ..indices import BatchEvaluator, evaluate
 from ..model import Design, iwm_model
 from ..networks import BIQUADRATIC, LAYOUTS, biquadratic_absorber, layout_biquadratic
-from ..optimise import (
-    BIQUADRATIC_VARIABLES,
-    CROSSCHECK_RTOL,
-    INDEX_NAMES,
-    METHODS,
-    Problem,
-    algorithm_settings,
-    biquadratic_at_bounds,
-    derived_fields,
-    design_from_record,
-)
+from ..optimise.methods import algorithm_settings
+from ..optimise.problem import BIQUADRATIC_VARIABLES, INDEX_NAMES, METHODS, Problem
+from ..optimise.space import biquadratic_at_bounds, design_from_record
+from ..optimise.verify import CROSSCHECK_RTOL, derived_fields
 from ..paper import PAPER_DEFAULT, matches_benchmark, round_significant
 from ..parameters import (
     UNSPRUNG_TOTALS,
@@ -255,7 +248,7 @@ def jm_h2_check(record: Mapping, params: VehicleParameters, road: Road) -> dict:
 
     The second method is the state-space route (Lyapunov equation,
     :func:`iwmlib.indices.evaluate` with ``method="state-space"``). Where it
-    disagrees by more than :data:`~iwmlib.optimise.CROSSCHECK_RTOL` (its
+    disagrees by more than :data:`~iwmlib.optimise.verify.CROSSCHECK_RTOL` (its
     float64 solve loses digits when the gap response nearly cancels, i.e.
     on the very designs with a tiny Jm_H2), the H2 norm of the same gap
     transfer function is also solved in exact rational arithmetic, which
