@@ -35,6 +35,7 @@ __all__ = [
     "DEFAULT_KAPPA",
     "KMH",
     "index_label",
+    "percent_change",
     "ELEMENT_RANGE",
     "MASS_RANGE",
     "STIFFNESS_RANGE",
@@ -163,3 +164,34 @@ def index_label(name: str) -> str:
     '$J_{m,H_2}$'
     """
     return f"${INDICES[name].tex}$"
+
+
+def percent_change(value, reference):
+    """Change of ``value`` against ``reference`` [%]: ``100 (value / reference - 1)``.
+
+    The one formula of every change the project reports: a record's
+    ``improvement`` of each index against the default design, a worst case
+    against its optimum, a bound against a layout. Computed as a ratio
+    first, so that equal inputs give bit-equal changes wherever they are
+    computed.
+
+    Parameters
+    ----------
+    value : float or ndarray
+        The index (or quantity) of the design [any unit].
+    reference : float or ndarray
+        The same quantity of the reference design [same unit], nonzero.
+
+    Returns
+    -------
+    float or ndarray
+        The change [%]; negative where ``value`` is smaller.
+
+    Examples
+    --------
+    >>> round(percent_change(1.2, 1.5), 12)
+    -20.0
+    >>> percent_change(3.0, 2.0)
+    50.0
+    """
+    return 100.0 * (value / reference - 1.0)

@@ -29,7 +29,7 @@ from ..networks import (
     is_positive_real_biquadratic,
     symbols,
 )
-from ..quantities import INDICES
+from ..quantities import INDICES, percent_change
 from ..road import Road
 from .tables import Table, fmt
 
@@ -152,7 +152,7 @@ def scaling_table(designs: Mapping[str, Design], model: LumpedModel, roads: Sequ
             cells = []
             for key in ("J1", "J3", "Jm"):
                 q = INDICES[key]
-                change = 100 * (ind[key] - base[key]) / base[key]
+                change = percent_change(ind[key], base[key])
                 cells.append(f"{fmt(q.display(ind[key]))} ({change:+.6f} %)".replace("-", "−"))
             rows.append([f"{road.speed_kmh:g} km/h, κ = {road.kappa:g}", label, *cells])
     header = ["road", "design", "$J_1$ [m/s²] (change)", "$J_3$ [N] (change)", "$J_m$ [µm] (change)"]

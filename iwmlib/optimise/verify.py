@@ -22,7 +22,7 @@ from .._validation import check_seed
 from ..indices import Indices, evaluate
 from ..model import Design
 from ..networks import absorber
-from ..quantities import RIDE_INDICES
+from ..quantities import RIDE_INDICES, percent_change
 from .methods import _METHODS, SCHEMA_VERSION
 from .problem import _PAPER_INDICES, DEFAULT_BUDGETS, INDEX_NAMES, Budget, Problem, _check_method
 from .search import _Search, _thread_pools
@@ -196,7 +196,7 @@ def derived_fields(values: Mapping[str, float], default: Mapping[str, float], li
         "slacks": slacks,
         "active_constraints": [i for i, s in slacks.items() if s <= ACTIVE_RTOL * limits[i]],
         "feasible": all(s >= 0.0 for s in slacks.values()),
-        "improvement": {i: 100.0 * (values[i] / default[i] - 1.0) for i in INDEX_NAMES},
+        "improvement": {i: percent_change(values[i], default[i]) for i in INDEX_NAMES},
     }
 
 
