@@ -246,11 +246,9 @@ def test_cli_bad_option_is_one_line(tmp_path, capsys):
 def test_drawn_vehicles_screen_the_base_vehicles_shortlist(robust, monkeypatch):
     import dataclasses
 
-    import iwmlib.studies.catalogue as catalogue
-
     results, records, bushes = robust
     short = dataclasses.replace(QUICK, shortlist=1, full_screen_draws=1)
-    monkeypatch.setitem(catalogue.ROBUSTNESS_SETTINGS, "quick", short)
+    monkeypatch.setitem(ROBUSTNESS_SETTINGS, "quick", short)
     recs = quick_run("robustness", results)
     screens = [r for r in recs if r["headline"] == "best bush pair, Jm" and r["stage"] == "screen"]
     per_draw = len(LAYOUTS) ** 2 - 1

@@ -45,9 +45,18 @@ from ..parameters import VehicleParameters
 from ..road import Road
 from .cluster import dask_backend
 from .ledger import content_digest, record_verified, verified_digest
-from .profiles import PROFILE_SETTINGS, Profile, Stage
+from .profiles import PROFILE_SETTINGS, ROBUSTNESS_SETTINGS, Profile, Stage
 
-__all__ = ["Task", "Context", "CacheMismatchWarning", "cache_problem", "staged", "start_point", "default_record"]
+__all__ = [
+    "Task",
+    "Context",
+    "CacheMismatchWarning",
+    "cache_problem",
+    "run_inputs",
+    "staged",
+    "start_point",
+    "default_record",
+]
 
 #: Relative tolerance of the check that a cached record's indices are those of its design.
 CACHE_RTOL = 1e-9
@@ -501,6 +510,41 @@ class Context:
                 stacklevel=3,
             )
             self.recomputed.clear()
+
+
+def run_inputs(ctx: Context) -> dict:
+    """Everything that determines a study run's records (the key of its result file).
+
+    Parameters
+    ----------
+    ctx : Context
+        The run's context (:class:`~iwmlib.studies.engine.Context`): study,
+        profile, vehicle, road, method, seed, layouts and options.
+
+    Returns
+    -------
+    dict
+        JSON-ready inputs: ``study``, ``profile``, ``params`` [kg, N/m] and
+        their ``overrides`` of Table 1, ``road`` (speed [m/s], kappa
+        [m^3/cycle]), ``method``, ``seed``, ``layouts``, the optimiser's
+        ``algorithm`` settings, a hash of the profile's ``settings`` and
+        any ``options``; :func:`iwmlib.studies.store.run_key` hashes it.
+    """
+    defaults = VehicleParameters().as_dict()
+    params = ctx.params.as_dict()
+    return {
+        "study": ctx.name,
+        "profile": ctx.profile_name,
+        "params": params,
+        "overrides": {k: v for k, v in params.items() if v != defaults[k]},
+        "road": {"speed": ctx.road.speed, "kappa": ctx.road.kappa},
+        "method": ctx.method,
+        "seed": ctx.seed,
+        "layouts": list(ctx.layouts),
+        "algorithm": algorithm_settings(),
+        "settings": cache_key([repr(ctx.profile), repr(ROBUSTNESS_SETTINGS.get(ctx.profile_name))]),
+        **({"options": dict(ctx.options)} if ctx.options else {}),
+    }
 
 
 def start_point(problem: Problem, records: Iterable[Mapping | None]) -> dict[str, float]:

@@ -31,10 +31,13 @@ from ..indices import evaluate
 from ..model import Design, iwm_model
 from ..networks import LAYOUTS, NONIDEAL, PARASITIC_SYMBOLS, absorber, symbols
 from ..optimise import Bounds, Budget, Problem, derived_fields, design_from_record, problem_limits
+from .common import Study
 from .engine import Context, default_record, start_point
 from .records import STAGE_FULL, best, best_by_pair, case_label
+from .summary import summary_row
 
 __all__ = [
+    "STUDY",
     "CAPS",
     "HEADLINES",
     "PARASITICS",
@@ -42,6 +45,7 @@ __all__ = [
     "NONIDEAL_CAP",
     "GROUP_PRACTICAL",
     "run_practical",
+    "summarise_practical",
     "best_capped",
     "best_nonideal",
     "headline_optimum",
@@ -344,3 +348,35 @@ def best_nonideal(records: Sequence[Mapping], headline: str, parasitics: str) ->
         elif rec["kind"] != "capped" and rec["parasitics"]["name"] == parasitics and rec["b_max"] == NONIDEAL_CAP:
             found.append(rec)
     return min(found, key=lambda r: r[objective]) if found else None
+
+
+def summarise_practical(records: Sequence[Mapping]) -> list[dict]:
+    """For each headline of ``practical``: the best design under each inertance cap (J2 held).
+
+    Parameters
+    ----------
+    records : sequence of dict
+        Records of the ``practical`` study (:func:`iwmlib.studies.run_study`).
+
+    Returns
+    -------
+    list of dict
+        Summary rows (:func:`~iwmlib.studies.summary.summary_row`).
+    """
+    rows = []
+    for headline in HEADLINES:
+        for cap, rec in best_capped(records, headline).items():
+            rows.append(summary_row(f"{headline}, b <= {cap:g} kg", rec))
+    return rows
+
+
+#: The study's entry of :data:`~iwmlib.studies.catalogue.CATALOGUE`.
+STUDY = Study(
+    "practical",
+    run_practical,
+    summarise_practical,
+    "beyond the paper: the headline optima with the inertance capped (10 to 10000 kg), the working space "
+    "held, and non-ideal inerters",
+    beyond_paper=True,
+    depends=("bushes", "jm_all", "all"),
+)

@@ -78,7 +78,7 @@ def write_run(
         The study's name.
     inputs : mapping
         Everything that determines the records
-        (:func:`iwmlib.studies.catalogue.run_inputs`); the key is their hash.
+        (:func:`iwmlib.studies.engine.run_inputs`); the key is their hash.
     records : sequence of mapping
         The study's records (of :func:`iwmlib.studies.catalogue.run_study`).
 
@@ -104,7 +104,7 @@ def read_run(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, An
     study : str
         The study's name.
     inputs : mapping
-        The run's inputs (:func:`iwmlib.studies.catalogue.run_inputs`);
+        The run's inputs (:func:`iwmlib.studies.engine.run_inputs`);
         the stored header must hold exactly these.
 
     Returns

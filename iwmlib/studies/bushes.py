@@ -1,0 +1,79 @@
+"""The ``bushes`` study (Sec. 3.1, Tables 2-3): minimise Jm over the bushes, J1 and J3 constrained.
+
+Damper bushes (G only, Y only, both), every layout for G alone and for Y alone, and every (G, Y) pair
+(screened with a small budget, the best few refined; :func:`~iwmlib.studies.common.bush_records`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+from .common import Dependency, Study, bush_records
+from .engine import Context
+from .records import BUSHES, best_damper, best_pair, best_single
+from .summary import summary_row
+
+__all__ = ["STUDY", "run_bushes", "summarise_bushes"]
+
+
+def run_bushes(ctx: Context, dependency: Dependency) -> list[dict]:
+    """The ``bushes`` study's records (see the module docstring).
+
+    Parameters
+    ----------
+    ctx : Context
+        The run (:class:`~iwmlib.studies.engine.Context`): vehicle, road,
+        method, seed, layouts, options, cache and workers.
+    dependency : callable
+        ``dependency(name) -> records``: the records of study ``name`` with
+        the same inputs (the catalogue runs or reads them); unused: the study depends on no other.
+
+    Returns
+    -------
+    list of dict
+        The damper, single-bush and bush-pair records.
+    """
+    return bush_records(ctx, lambda lay: ctx.problem("Jm", lay))
+
+
+def _maybe(query, *args) -> dict | None:
+    try:
+        return query(*args)
+    except ValueError:
+        return None
+
+
+def summarise_bushes(records: Sequence[Mapping]) -> list[dict]:
+    """Damper bushes (each, both), the best inerter bush alone at G and at Y, the best pair.
+
+    Parameters
+    ----------
+    records : sequence of dict
+        Records of the ``bushes`` study (:func:`iwmlib.studies.run_study`).
+
+    Returns
+    -------
+    list of dict
+        Summary rows (:func:`summary_row`).
+    """
+    rows = []
+    for label, slots, paper in (
+        ("damper G", ("stator_bush",), "bushes.damper_single"),
+        ("damper Y", ("rotor_bush",), "bushes.damper_single"),
+        ("damper G+Y", BUSHES, "bushes.damper_both"),
+    ):
+        rec = _maybe(best_damper, records, slots)
+        if rec:
+            rows.append(summary_row(label, rec, paper))
+    for label, slot in (("best inerter G", "stator_bush"), ("best inerter Y", "rotor_bush")):
+        rec = _maybe(best_single, records, slot)
+        if rec:
+            rows.append(summary_row(label, rec, "bushes.inerter_single"))
+    rec = _maybe(best_pair, records)
+    if rec:
+        rows.append(summary_row("best bush pair", rec, "bushes.inerter_best"))
+    return rows
+
+
+#: The study's entry of :data:`~iwmlib.studies.catalogue.CATALOGUE`.
+STUDY = Study("bushes", run_bushes, summarise_bushes, "bushes for Jm (Sec. 3.1, Tables 2-3)")
