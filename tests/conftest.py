@@ -30,7 +30,18 @@ IN_CI = os.environ.get("CI", "").lower() == "true"
 #: module-scoped fixtures are computed once too.
 SHARED_SESSION_GROUPS = {
     "book": ("test_book", "test_browser", "test_live_explorer", "test_notebooks", "test_teaching"),
-    "quick_studies": ("test_practical", "test_studies"),
+    "quick_studies": (
+        "test_all",
+        "test_bushes",
+        "test_fullband",
+        "test_jm_all",
+        "test_pareto",
+        "test_practical",
+        "test_relaxation",
+        "test_sensitivity",
+        "test_strut",
+        "test_studies",
+    ),
 }
 
 
@@ -62,6 +73,12 @@ def quick_studies(tmp_path_factory):
 
     results = tmp_path_factory.mktemp("results")
     return results, {name: quick_run(name, results) for name in STUDIES}
+
+
+@pytest.fixture(scope="session")
+def quick(quick_studies):
+    """Every study, quick profile, run once into a temporary results directory (shared by the session)."""
+    return quick_studies
 
 
 @pytest.fixture(scope="session")

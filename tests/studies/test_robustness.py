@@ -298,3 +298,14 @@ def test_pair_margins_and_rank_correlations_of_synthetic_records():
     records = [_synthetic(d, j1, -10.0 - d, k1=4e5 * (1 + 0.01 * d), m1=60.0) for d in range(1, 6)]
     corr = robust_correlations(records, ["k1", "m1"])[j1]
     assert corr["k1"] == pytest.approx(-1.0) and math.isnan(corr["m1"])  # m1 does not vary
+
+
+# --------------------------------------------------------------------------
+# the comfort option
+
+
+def test_robustness_with_the_weighted_comfort_index(tmp_path):
+    records = quick_run("robustness", tmp_path, options={"comfort": "J1_Wk", "vehicles": 1, "consistent": 0})
+    comfort = [r for r in records if r["headline"] == "all parameters, J1"]
+    assert comfort and {r["objective"] for r in comfort} == {"J1_Wk"}
+    assert {r["objective"] for r in records if r["headline"] == "all parameters, J3"} == {"J3"}

@@ -1,11 +1,10 @@
 """Positive-real biquadratic admittances: the PR test, the layouts as biquadratics, evaluation, the CLI,
-the optimiser's parametrisation, the realisation as springs, dampers and inerters, and the passive_bound study."""
+the optimiser's parametrisation, the realisation as springs, dampers and inerters (the passive_bound study:
+tests/studies/test_passive_bound.py)."""
 
 import numpy as np
 import pytest
-from study_runs import LAYOUTS, quick_run
 
-import iwmlib.studies.engine as engine
 from iwmlib import Design, evaluate, iwm_model
 from iwmlib.cli import main
 from iwmlib.indices import BatchEvaluator
@@ -34,7 +33,6 @@ from iwmlib.optimise import (
     biquadratic_values,
     design_from_record,
 )
-from iwmlib.studies.records import BOUND_PROBLEMS, bound_layout_record, bound_record
 from iwmlib.synthesis import REALISATION_RTOL, nearest_layout, realise
 
 S = 1j * np.logspace(-2, 4, 200)
@@ -271,77 +269,3 @@ def test_general_biquadratics_are_realised():
             np.testing.assert_allclose(r.admittance(s), np.polyval(num, s) / np.polyval(den, s), rtol=1e-9)
             counts.append(r.element_count)
     assert 8 in counts and 9 in counts  # Bott-Duffin: eight for a minimum function, nine with a damper
-
-
-# --------------------------------------------------------------------------
-# the passive_bound study (quick profile)
-
-
-@pytest.fixture(scope="module")
-def bound(tmp_path_factory):
-    results = tmp_path_factory.mktemp("results")
-    records = quick_run("passive_bound", results)
-    sources = {name: quick_run(name, results) for name in ("bushes", "strut", "all")}
-    return results, records, sources
-
-
-def test_bound_records_are_well_formed(bound):
-    _, records, _ = bound
-    assert [rec["problem"] for rec in records] == list(BOUND_PROBLEMS)
-    keys = {"objective", "locations", "bound", "best_layout", "best_layout_case", "gap_percent", "realisation"}
-    keys |= {"bound_source", "search_value", "realised_design", "realised_value", "zeroed", "key", "crosscheck_ok"}
-    for rec in records:
-        assert keys <= set(rec), sorted(keys - set(rec))
-        objective, slots, _ = BOUND_PROBLEMS[rec["problem"]]
-        assert rec["objective"] == objective and rec["locations"] == list(slots)
-        assert rec["bound"] == rec[objective] and rec["feasible"] and rec["fallback"] is None
-        for slot in slots:
-            assert rec[slot]["layout"] == BIQUADRATIC and set(rec[slot]) == {"layout", "num", "den"}
-        assert bound_record(records, rec["problem"])["key"] == rec["key"]
-
-
-def test_bound_holds_the_constraints_and_is_never_worse_than_the_best_layout(bound):
-    _, records, sources = bound
-    model = iwm_model()
-    for rec in records:
-        objective, slots, study = BOUND_PROBLEMS[rec["problem"]]
-        indices = evaluate(design_from_record(rec), model).as_dict()
-        assert indices[objective] == pytest.approx(rec["bound"], rel=1e-12)
-        for name, limit in rec["limits"].items():
-            if limit is not None:
-                assert indices[name] <= limit, (rec["problem"], name)
-        layout = bound_layout_record(sources[study], objective, slots)
-        assert rec["best_layout"] == layout[objective] and rec["best_layout_case"] == layout["case"]
-        # the layout optimum converted exactly is a candidate: never worse, up to the rounding of the conversion
-        assert rec["bound"] <= rec["best_layout"] * (1 + 1e-12) and rec["gap_percent"] <= 1e-10
-        assert rec["layout_check_rel_diff"] < 1e-10
-
-
-def test_bound_realisations_have_the_bound_admittance(bound):
-    _, records, _ = bound
-    for rec in records:
-        assert rec["realised_value"] <= rec["bound"] * (1 + 1e-7)
-        for slot in rec["locations"]:
-            realised = rec["realisation"][slot]
-            assert "error" not in realised, realised
-            coefficients = rec["realised_design"][slot]
-            r = realise(coefficients["num"], coefficients["den"])
-            assert r.as_record() == {k: v for k, v in realised.items() if k != "nearest_layout"}
-            assert realised["max_rel_error"] <= REALISATION_RTOL
-            near = realised["nearest_layout"]
-            assert near is None or near["layout"] in ALL_LAYOUTS and near["max_rel_diff"] >= 0
-            assert realised["elements"] <= 9
-
-
-def test_bound_study_is_cached(bound, monkeypatch):
-    results, records, _ = bound
-
-    def fail(*args, **kwargs):
-        raise AssertionError("a cached optimisation was recomputed")
-
-    monkeypatch.setattr(engine, "optimise", fail)
-    again = quick_run("passive_bound", results)
-    assert [{k: v for k, v in r.items() if k != "wall_time_s"} for r in again] == [
-        {k: v for k, v in r.items() if k != "wall_time_s"} for r in records
-    ]
-    assert LAYOUTS == ("I-1", "III-3")

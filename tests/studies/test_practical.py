@@ -1,8 +1,7 @@
-"""Buildable absorbers (issue 17): non-ideal inerters, road events, the ``practical`` study and the comfort option."""
+"""Buildable absorbers (issue 17): non-ideal inerters, road events and the ``practical`` study."""
 
 import numpy as np
 import pytest
-from study_runs import quick_run
 
 from iwmlib.indices import evaluate
 from iwmlib.model import Design, iwm_model
@@ -11,7 +10,6 @@ from iwmlib.optimise import Bounds, Budget, Problem, design_from_record, optimis
 from iwmlib.road import Road, bump_profile, step_profile
 from iwmlib.simulate import simulate
 from iwmlib.studies.practical import CAPS, HEADLINES, NONIDEAL_CAP, PARASITICS, best_capped, best_nonideal
-from iwmlib.studies.records import front_indices, pareto_fronts, record_fronts
 
 S = 1j * np.logspace(-1, 3, 41)
 
@@ -162,40 +160,6 @@ def test_nonideal_records_carry_their_parasitics_and_keep_the_ideal_layouts(prac
                 assert ab.name.endswith(NONIDEAL) and (ab.values["kp"], ab.values["cp"]) == (kp, cp)
 
 
-# --------------------------------------------------------------------------
-# the comfort option of the pareto and robustness studies
-
-
-def test_front_names_follow_the_comfort_index():
-    assert front_indices("J1-Jm") == ("J1", "Jm", "J3")
-    assert front_indices("J3-Jm") == ("J3", "Jm", "J1")
-    assert list(pareto_fronts("J1_Wk")) == ["J1_Wk-Jm", "J3-Jm", "J1_Wk-J3"]
-    assert list(record_fronts([{"front": "J1_Wk-J3"}, {"front": "J3-Jm"}])) == ["J3-Jm", "J1_Wk-J3"]
-    with pytest.raises(KeyError):
-        front_indices("J2-Jm")
-    with pytest.raises(ValueError, match="comfort must be one of"):
-        pareto_fronts("J2")
-
-
-def test_pareto_with_the_weighted_comfort_index(tmp_path):
-    records = quick_run("pareto", tmp_path, options={"comfort": "J1_Wk"})
-    fronts = {r["front"] for r in records}
-    assert fronts == {"J1_Wk-Jm", "J3-Jm", "J1_Wk-J3"}
-    for rec in records:
-        if rec["front"] == "J3-Jm":  # J1_Wk held where J1 was; J1 itself free
-            assert rec["limits"]["J1_Wk"] == pytest.approx(rec["default"]["J1_Wk"])
-            assert rec["limits"].get("J1") is None or rec["limits"]["J1"] > 1e3 * rec["default"]["J1"]
-        # the J1 optima of the all and strut studies join their fronts as points (J3 and Jm held)
-        assert rec["objective"] in (*front_indices(rec["front"])[:2], "J1")
-
-
-def test_robustness_with_the_weighted_comfort_index(tmp_path):
-    records = quick_run("robustness", tmp_path, options={"comfort": "J1_Wk", "vehicles": 1, "consistent": 0})
-    comfort = [r for r in records if r["headline"] == "all parameters, J1"]
-    assert comfort and {r["objective"] for r in comfort} == {"J1_Wk"}
-    assert {r["objective"] for r in records if r["headline"] == "all parameters, J3"} == {"J3"}
-
-
 def test_what_survives_is_the_best_admissible_nonideal_design(practical):
     for case in PARASITICS:
         bushes, every = (best_nonideal(practical, h, case) for h in ("Jm_bushes", "Jm_all"))
@@ -209,3 +173,19 @@ def test_what_survives_is_the_best_admissible_nonideal_design(practical):
                     assert found[objective] <= rec[objective]
             if found["kind"] == "capped":  # plain dampers only: nothing for a parasitic element to act on
                 assert all("b" not in found[slot] for slot in HEADLINES[h][2])
+
+
+def test_practical_takes_no_options(tmp_path):
+    from iwmlib.studies import run_study
+
+    with pytest.raises(ValueError, match="study 'practical' takes no options"):
+        run_study("practical", results_dir=tmp_path, progress=False, options={"caps": [10.0]})
+    assert not any(tmp_path.iterdir())
+
+
+def test_practical_summary_has_a_row_per_headline_and_cap(practical):
+    from iwmlib.studies.practical import summarise_practical
+
+    rows = summarise_practical(practical)
+    assert {row["label"].split(",")[0] for row in rows} == set(HEADLINES)
+    assert all(row["value"] <= row["default"] * (1 + 1e-9) for row in rows)
