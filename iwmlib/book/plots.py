@@ -24,9 +24,14 @@ from typing import Iterable, Mapping, Sequence
 import numpy as np
 
 from ..model import Design, LumpedModel
-from ..quantities import ELEMENT_NAMES, INDICES, OUTPUTS, SLOT_SYMBOLS
+from ..quantities import OUTPUTS, SLOT_SYMBOLS
 from ..realisation import state_space
 from ..networks import LAYOUT_DESCRIPTIONS, LAYOUTS, Damper, Inerter, Network, Parallel, Series, Spring
+from .studies.relaxation import plot_relaxation
+from .studies.sensitivity import plot_sensitivity, sensitivity_panels
+from .studies.pareto import plot_pareto_fronts
+from .studies.passive_bound import plot_bound_admittances
+from .studies.robustness import plot_robustness
 
 __all__ = [
     "use_book_style",
@@ -39,6 +44,11 @@ __all__ = [
     "plot_frequency_responses",
     "RESPONSE_LABELS",
     "design_label",
+    "plot_relaxation",
+    "plot_sensitivity",
+    "sensitivity_panels",
+    "plot_pareto_fronts",
+    "plot_bound_admittances",
     "plot_robustness",
 ]
 
@@ -540,7 +550,6 @@ def design_label(record_or_design) -> str:
 # time histories and PSDs (Figure 4 and the road-simulation chapter)
 
 
-
 def plot_response_comparison(
     responses: Mapping[str, object],
     output: str = "gap",
@@ -630,99 +639,7 @@ def plot_response_comparison(
 
 
 # --------------------------------------------------------------------------
-# study figures (Figures 5, 6, 7)
-
-
-def plot_relaxation(records: Sequence[Mapping], paper: Mapping[str, float | None] | None = None, figsize=None):
-    """Change of J1 and J3 against the relaxation of the Jm limit (the paper's Figure 5).
-
-    Parameters
-    ----------
-    records : sequence of dict
-        Records of the ``relaxation`` study (objective J1 or J3, ``relaxation``
-        0 ... 1 or None for the constraint removed).
-    paper : mapping, optional
-        ``{"J1": percent, "J3": percent}``: the paper's largest improvements,
-        drawn as dotted lines.
-
-    Returns
-    -------
-    matplotlib Figure
-    """
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 2, figsize=figsize or (9.0, 3.9))
-    for ax, objective, letter in zip(axes, ("J1", "J3"), "ab"):
-        recs = [r for r in records if r.get("objective") == objective]
-        finite = sorted((r for r in recs if r["relaxation"] is not None), key=lambda r: r["relaxation"])
-        x = [100 * r["relaxation"] for r in finite]
-        y = [r["improvement"][objective] for r in finite]
-        ax.plot(x, y, "o-", color="C0", label="Jm limit relaxed")
-        removed = [r for r in recs if r["relaxation"] is None]
-        if removed:
-            ax.axhline(removed[0]["improvement"][objective], color="C1", ls="--", label="Jm constraint removed")
-        if paper and paper.get(objective) is not None:
-            ax.axhline(paper[objective], color="C3", ls=":", label="paper, largest change")
-        sym = f"$J_{objective[1:]}$"
-        ax.set_xlabel("relaxation of the $J_m$ limit [% above the default]")
-        ax.set_ylabel(f"change of {sym} from the default [%]")
-        ax.set_title(f"({letter}) {sym} optimised")
-        ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize=9)
-    fig.tight_layout()
-    return fig
-
-
-def _axis_element(record: Mapping, axis: int) -> str | None:
-    """The element varied along grid axis ``axis`` (0 rows, 1 columns), or None."""
-    elements = list(record.get("elements", ["c", "b"])) + [None]
-    return elements[axis]
-
-
-def plot_sensitivity(record: Mapping, ax=None, *, unit_scale: float = 1.0, unit: str = "", title: str = ""):
-    """Contours of an index over the factors of two elements (the paper's Figures 6 and 7).
-
-    Parameters
-    ----------
-    record : dict
-        A record of the ``sensitivity`` study (rows: ``elements[0]``,
-        columns: ``elements[1]``).
-    ax : matplotlib Axes, optional
-    unit_scale, unit : float, str
-        Display scale and unit of the index (e.g. 1e6, "µm" for Jm).
-
-    Returns
-    -------
-    matplotlib Axes
-    """
-    import matplotlib.pyplot as plt
-
-    if ax is None:
-        _, ax = plt.subplots(figsize=(4.8, 3.9))
-    grid = np.asarray(record["grid"], dtype=float) * unit_scale
-    rows = 100 * (np.asarray(record["row_factors"]) - 1)
-    cols = 100 * (np.asarray(record["column_factors"]) - 1)
-    labels = [f"{ELEMENT_NAMES.get(_axis_element(record, i), '-')} change [%]" for i in (0, 1)]
-    sym = f"$J_{record['index'][1:]}$"
-    if grid.shape[0] > 1 and grid.shape[1] > 1:
-        cs = ax.contourf(cols, rows, grid, levels=14, cmap="viridis")
-        lines = ax.contour(cols, rows, grid, levels=7, colors="white", linewidths=0.6)
-        ax.clabel(lines, fontsize=7, fmt="%.4g")
-        bar = ax.figure.colorbar(cs, ax=ax)
-        bar.set_label(f"{sym} [{unit}]")
-        ax.set_xlabel(labels[1])
-        ax.set_ylabel(labels[0])
-    else:  # one element only (or the absorber lacks the other): a line
-        x, y, label = (cols, grid[0], labels[1]) if grid.shape[0] == 1 else (rows, grid[:, 0], labels[0])
-        ax.plot(x, y, "o-")
-        ax.set_xlabel(label)
-        ax.set_ylabel(f"{sym} [{unit}]")
-        ax.plot([0], [record["optimum"] * unit_scale], "x", color="red", ms=10, mew=2.5, label="optimum")
-        ax.set_title(title)
-        return ax
-    ax.plot([0], [0], "x", color="red", ms=10, mew=2.5, label="optimum")
-    ax.set_title(title)
-    return ax
+# figures of the chapters (those of one study each: :mod:`iwmlib.book.studies`, re-exported above)
 
 
 def plot_gap_psds(
@@ -770,76 +687,6 @@ def plot_gap_psds(
     return fig
 
 
-def plot_pareto_fronts(
-    records: Sequence[Mapping],
-    fronts: Mapping[str, tuple[str, str, str]],
-    design_sets: Sequence[str],
-    optima: Mapping[str, Sequence[tuple[str, Mapping]]] | None = None,
-    relaxation: Sequence[Mapping] = (),
-    figsize=None,
-):
-    """The fronts of the ``pareto`` study, one panel per design set and front.
-
-    Parameters
-    ----------
-    records : sequence of dict
-        Records of the ``pareto`` study.
-    fronts : mapping
-        Front name -> (minimised index, epsilon index, held index)
-        (:data:`iwmlib.studies.records.PARETO_FRONTS`).
-    design_sets : sequence of str
-        Rows of panels (``"all parameters"``, ``"strut"``).
-    optima : mapping of str to list of (label, record), optional
-        Single-objective optima drawn on each row's panels (by design set).
-    relaxation : sequence of dict
-        Records of the ``relaxation`` study (the paper's Figure 5 points),
-        drawn on the strut panels whose axes they share.
-
-    Returns
-    -------
-    matplotlib Figure
-        Nondominated designs joined by a line, dominated ones in grey, the knee starred.
-    """
-    import matplotlib.pyplot as plt
-
-    optima = optima or {}
-    nrows, ncols = len(design_sets), len(fronts)
-    fig, axes = plt.subplots(nrows, ncols, figsize=figsize or (4.2 * ncols, 3.6 * nrows), squeeze=False)
-    markers = "osD^v"
-    for r, design_set in enumerate(design_sets):
-        for c, (front, (x, y, held)) in enumerate(fronts.items()):
-            ax = axes[r][c]
-            qx, qy = INDICES[x], INDICES[y]
-            mine = [rec for rec in records if rec.get("front") == front and rec.get("design_set") == design_set]
-            top = sorted((rec for rec in mine if rec["nondominated"]), key=lambda rec: rec[x])
-            rest = [rec for rec in mine if not rec["nondominated"] and rec["feasible"]]
-            ax.plot([qx.display(q[x]) for q in rest], [qy.display(q[y]) for q in rest], ".", color="0.7",
-                    label="dominated")
-            ax.plot([qx.display(q[x]) for q in top], [qy.display(q[y]) for q in top], "o-", ms=3.5, lw=1.2,
-                    label=f"front ({len(top)} designs)")
-            for q in top:
-                if q["knee"]:
-                    ax.plot(qx.display(q[x]), qy.display(q[y]), "*", ms=14, color="tab:red", label="knee")
-            if design_set == "strut":
-                curve = [q for q in relaxation if q.get("objective") == x and "Jm" == y]
-                if curve:
-                    ax.plot([qx.display(q[x]) for q in curve], [qy.display(q[y]) for q in curve], "x", color="k",
-                            ms=6, label="paper's relaxation (Fig. 5)")
-            for (label, rec), marker in zip(optima.get(design_set, ()), markers):
-                ax.plot(qx.display(rec[x]), qy.display(rec[y]), marker, mfc="none", ms=9, mew=1.5, label=label)
-            if mine:
-                d = mine[0]["default"]
-                ax.plot(qx.display(d[x]), qy.display(d[y]), "P", color="0.3", ms=8, label="default")
-            ax.set_xlabel(f"${qx.tex}$ [{qx.display_unit}]")
-            ax.set_ylabel(f"${qy.tex}$ [{qy.display_unit}]")
-            if y == "Jm":
-                ax.set_yscale("log")
-            ax.set_title(f"{design_set}: {front}, ${INDICES[held].tex}$ held", fontsize=10)
-            ax.legend(fontsize=6.5)
-    fig.tight_layout()
-    return fig
-
-
 def model_figure(model: LumpedModel, figsize=(5.0, 5.6)):
     """A figure with the schematic of one model (:func:`draw_model`)."""
     import matplotlib.pyplot as plt
@@ -856,130 +703,5 @@ def models_figure(models: Mapping[str, LumpedModel], figsize=(11.5, 5.2)):
     fig, axes = plt.subplots(1, len(models), figsize=figsize)
     for ax, (title, model) in zip(np.atleast_1d(axes), models.items()):
         draw_model(model, ax, title=title, fontsize=9)
-    fig.tight_layout()
-    return fig
-
-
-def sensitivity_panels(records: Mapping[str, Mapping], cases: Sequence[str], letters: str = "ab"):
-    """Figures 6 and 7: :func:`plot_sensitivity` of each case of the sensitivity study, side by side.
-
-    Parameters
-    ----------
-    records : mapping of case to record
-        Records of the ``sensitivity`` study by their ``case``.
-    cases : sequence of str
-        The cases to draw (e.g. ``["strut-J1", "strut-J3"]``).
-    letters : str
-        Panel letters.
-    """
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, len(cases), figsize=(4.6 * len(cases), 3.9))
-    for ax, case, letter in zip(np.atleast_1d(axes), cases, letters):
-        rec = records[case]
-        quantity = INDICES[rec["index"]]
-        slot = rec["slot"]
-        varied = " and ".join(
-            ELEMENT_NAMES[element] for element, factors in rec["element_factors"].items() if len(factors) > 1
-        ) or "nothing varied"
-        title = f"({letter}) ${quantity.tex}$: {varied} of ${SLOT_SYMBOLS[slot]}$ ({rec[slot]['layout']})"
-        plot_sensitivity(rec, ax, unit_scale=quantity.scale, unit=quantity.display_unit, title=title)
-    fig.tight_layout()
-    return fig
-
-
-# --------------------------------------------------------------------------
-# passive_bound (beyond the paper): admittances of the bounds and of the best layouts
-
-
-def _absorber_admittance(entry: Mapping, s: np.ndarray) -> np.ndarray:
-    """Y(s) [N s/m] of an absorber record (a layout or a biquadratic)."""
-    from ..optimise import design_from_record
-
-    record = {**Design().as_record(), "strut": dict(entry)}
-    return design_from_record(record)["strut"].admittance(s)
-
-
-def plot_bound_admittances(records: Sequence[Mapping], f_hz=None, ncols: int = 3, figsize=None):
-    """|Y(j w)| of each location of each ``passive_bound`` record: the bound against the best layout.
-
-    Parameters
-    ----------
-    records : sequence of dict
-        Records of the ``passive_bound`` study.
-    f_hz : array, optional
-        Frequencies [Hz]; 0.1 to 100 Hz by default (the grey band is the 0-25 Hz band of Jm).
-    """
-    import matplotlib.pyplot as plt
-
-    f_hz = np.logspace(-1, 2, 400) if f_hz is None else np.asarray(f_hz, dtype=float)
-    s = 2j * np.pi * f_hz
-    panels = [(rec, slot) for rec in records for slot in rec["locations"]]
-    nrows = -(-len(panels) // ncols)
-    fig, axes = plt.subplots(nrows, ncols, figsize=figsize or (3.6 * ncols, 2.7 * nrows), squeeze=False)
-    for ax, (rec, slot) in zip(axes.flat, panels):
-        layout = rec["best_layout_design"][slot]
-        ax.axvspan(f_hz[0], 25.0, color="0.93", zorder=0)
-        ax.loglog(f_hz, np.abs(_absorber_admittance(layout, s)), "--", color="C0", label=f"best layout: {layout['layout']}")
-        ax.loglog(f_hz, np.abs(_absorber_admittance(rec[slot], s)), "-", color="C3", label="PR biquadratic bound")
-        ax.set_title(f"{rec['problem']}: {SLOT_SYMBOLS[slot]}", fontsize=10)
-        ax.set_xlabel("frequency [Hz]")
-        ax.set_ylabel("|Y(jω)| [N s/m]")
-        ax.legend(fontsize=7, loc="best")
-    for ax in list(axes.flat)[len(panels) :]:
-        ax.set_visible(False)
-    fig.tight_layout()
-    return fig
-
-
-# --------------------------------------------------------------------------
-# the ``robustness`` chapter (beyond the paper)
-
-
-def plot_robustness(
-    distributions: Sequence[Mapping],
-    changes: Mapping[str, Mapping[str, Sequence[float]]],
-    base: Mapping[str, float | None],
-    paper: Mapping[str, float | None],
-    figsize=None,
-):
-    """Box plots of each headline change [%] over the drawn vehicles, all draws and the Eq. 7-consistent ones.
-
-    Parameters
-    ----------
-    distributions : sequence of dict
-        :func:`iwmlib.studies.records.robust_distributions` (panel order and indices).
-    changes : mapping
-        Headline -> {"all draws": changes [%], "Eq. 7-consistent": changes [%]}.
-    base, paper : mapping of str to float or None
-        Headline -> change [%] of the base vehicle in its own study, and the paper's.
-
-    Returns
-    -------
-    matplotlib Figure
-        One panel per headline; every draw a dot over its box, the base vehicle and the paper as lines.
-    """
-    import matplotlib.pyplot as plt
-
-    n = len(distributions)
-    fig, axes = plt.subplots(1, n, figsize=figsize or (3.1 * n, 3.6), squeeze=False)
-    rng = np.random.default_rng(0)  # horizontal jitter of the dots only
-    for ax, dist in zip(axes[0], distributions):
-        headline = dist["headline"]
-        groups = [(label, np.asarray(values, dtype=float)) for label, values in changes[headline].items()]
-        shown = [(label, v) for label, v in groups if v.size]
-        if shown:
-            ax.boxplot([v for _, v in shown], widths=0.5, showfliers=False)
-            for i, (_, v) in enumerate(shown, start=1):
-                ax.plot(i + rng.uniform(-0.12, 0.12, v.size), v, ".", color="tab:blue", ms=4, alpha=0.7)
-            ax.set_xticks(range(1, len(shown) + 1), [f"{label}\n(n = {v.size})" for label, v in shown], fontsize=8)
-        if base.get(headline) is not None:
-            ax.axhline(base[headline], color="k", lw=1.2, label="base vehicle, its study")
-        if paper.get(headline) is not None:
-            ax.axhline(paper[headline], color="tab:red", ls="--", lw=1.2, label="paper")
-        ax.set_title(f"{headline}", fontsize=10)
-        ax.set_ylabel(f"change of ${INDICES[dist['index']].tex}$ [%]")
-        if ax is axes[0][0] and ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=7)
     fig.tight_layout()
     return fig
