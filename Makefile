@@ -32,6 +32,7 @@ test: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check iwmlib tests benchmarks
 	$(BIN)/ruff format --check iwmlib tests benchmarks
+	$(BIN)/mypy
 
 book: $(STAMP)
 	$(BOOK_CMD)

@@ -53,7 +53,8 @@ def __dir__() -> list[str]:
 
 
 if TYPE_CHECKING:  # pragma: no cover - for type checkers and editors
-    from .indices import Indices, default_indices, evaluate, jm_grid  # noqa: F401
+    from .indices import Indices, default_indices, jm_grid  # noqa: F401
+    from .indices.evaluate import evaluate  # noqa: F401  (by its module: the name is also a submodule's)
     from .model import Design, LumpedModel, build_model, iwm_model, quarter_car_model, three_mass_model  # noqa: F401
     from .networks import LAYOUTS, Absorber, absorber, biquadratic_absorber, parse_absorber_spec  # noqa: F401
     from .parameters import VehicleParameters  # noqa: F401

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import numbers
 import os
-from typing import Any
+from typing import Any, Literal, overload
 
 __all__ = ["check_positive_finite", "check_in_range", "check_seed", "check_positive_int", "check_jobs"]
 
@@ -61,6 +61,12 @@ def check_in_range(name: str, value: Any, low: float, high: float, unit: str = "
         reason = f" ({why})" if why else ""
         raise ValueError(f"{name} = {number:g}{unit_text} is outside {low:g} to {high:g}{unit_text}{reason}")
     return number
+
+
+@overload
+def check_seed(seed: Any, allow_none: Literal[False] = False) -> int: ...
+@overload
+def check_seed(seed: Any, allow_none: bool) -> int | None: ...
 
 
 def check_seed(seed: Any, allow_none: bool = False) -> int | None:

@@ -31,6 +31,7 @@ import traceback
 import warnings
 from collections.abc import Iterator, Sequence
 from pathlib import Path
+from typing import Any, cast
 
 from ._validation import check_jobs
 from .model import MODELS, Design, build_model
@@ -243,6 +244,7 @@ def _cmd_optimise(args: argparse.Namespace) -> int:
     with _as_usage_error():
         from .book.parameters import parse_parameter
 
+        options: dict[str, Any] | None  # None when no -o is given
         options = {}
         for item in args.option:
             key, value = parse_parameter(item)
@@ -495,11 +497,11 @@ def _numbers_paths(args: argparse.Namespace) -> tuple[Path, Path]:
     from .book.pipeline import NUMBERS_FILE
 
     root = None
-    if args.expected is None or args.built is None:
+    if not args.expected or not args.built:  # as below: an empty FILE (--expected "") means the default too
         with _as_usage_error():
             root = project_root()
-    expected = Path(args.expected) if args.expected else root / "book" / "numbers.expected.json"
-    built = Path(args.built) if args.built else root / NUMBERS_FILE
+    expected = Path(args.expected) if args.expected else cast(Path, root) / "book" / "numbers.expected.json"
+    built = Path(args.built) if args.built else cast(Path, root) / NUMBERS_FILE
     return expected, built
 
 

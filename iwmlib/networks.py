@@ -37,11 +37,15 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 
 from . import polynomials as poly
 from .quantities import ELEMENT_RANGE, ELEMENT_UNITS
+
+if TYPE_CHECKING:  # pragma: no cover - for type checkers
+    from numpy.typing import ArrayLike
 
 __all__ = [
     "Spring",
@@ -342,7 +346,7 @@ def rational(tree: Network, values: Mapping[str, object]) -> tuple[np.ndarray, n
         the indices then report as not asymptotically stable (``inf``).
     """
     _check_tree(tree)
-    batch = np.broadcast_shapes(*(np.shape(values[sym]) for sym in symbols(tree)))
+    batch = np.broadcast_shapes(*(np.shape(cast("ArrayLike", values[sym])) for sym in symbols(tree)))
     tree = _without(tree, _zero_parallel_springs(tree, values))
     maps = _multilinear_maps(tree)
     if maps is not None:
@@ -403,7 +407,8 @@ def _without(tree: Network, zeros) -> Network:
     """The tree with the parallel springs named in ``zeros`` removed."""
     if not zeros:
         return tree
-    kept = tuple(ch for ch in tree.children if not (isinstance(ch, Spring) and ch.symbol in zeros))
+    parallel = cast(Parallel, tree)  # zeros are removable_symbols(tree): none unless tree is a Parallel
+    kept = tuple(ch for ch in parallel.children if not (isinstance(ch, Spring) and ch.symbol in zeros))
     return kept[0] if len(kept) == 1 else Parallel(*kept)
 
 

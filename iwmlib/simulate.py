@@ -41,7 +41,9 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 import scipy.linalg
@@ -166,7 +168,7 @@ class Response:
         keep = self.t >= skip
         if not np.any(keep):
             raise ValueError(f"skip = {skip} s leaves no samples (record ends at {self.t[-1]} s)")
-        return {name: rms(y[keep]) for name, y in self.outputs.items()}
+        return {name: cast(float, rms(y[keep])) for name, y in self.outputs.items()}  # 1-D: a float
 
 
 def zoh_discretise(ss: StateSpace, fs: float) -> tuple[np.ndarray, np.ndarray]:
@@ -216,10 +218,11 @@ class _Modal:
             return
         Vinv = np.linalg.inv(V)
         recon = (V * lam) @ Vinv
-        if np.linalg.norm(recon - Ad) > 1e-9 * max(1.0, np.linalg.norm(Ad)):
+        if np.linalg.norm(recon - Ad) > 1e-9 * cast(float, max(1.0, np.linalg.norm(Ad))):
             return
         self.lam, self.V, self.Vinv = lam, V, Vinv
         self.beta = Vinv @ Bd[:, 0]
+        self.modes: Sequence[tuple[int | np.integer, float]]  # (index into lam, weight)
         real = lam.imag == 0.0
         upper = lam.imag > 0.0
         # conjugate pairs: keep the upper one and double its real part
@@ -344,7 +347,7 @@ def _discretised(ss: StateSpace, fs: float, method: str) -> tuple[np.ndarray, np
     """
     Ad, Bd = zoh_discretise(ss, fs)
     modal = _Modal(Ad, Bd) if method != "dlsim" else None
-    if method == "modal" and not modal.ok:
+    if method == "modal" and modal is not None and not modal.ok:
         raise ValueError("the modal recursion is ill-conditioned for this design; use method='dlsim' or 'auto'")
     return Ad, Bd, modal
 
@@ -387,7 +390,7 @@ def _initial_state(
                 rng = np.random.default_rng(None if road_profile.seed is None else [road_profile.seed, 1])
             else:
                 rng = np.random.default_rng(seed)
-            w, U = np.linalg.eigh(P)
+            w, U = np.linalg.eigh(cast(np.ndarray, P))  # simulate computes P for a stable design on a random road
             x0 = U @ (np.sqrt(np.clip(w, 0.0, None)) * rng.standard_normal(n))
         else:
             raise ValueError(f"unknown initial_state {initial_state!r}; use 'zero', 'stationary' or an array")
@@ -549,7 +552,7 @@ def simulate(
     wanted = check_sampling or (isinstance(initial_state, str) and initial_state == "stationary")
     P = _covariance(Ad, Bd, road_velocity_variance(road, fs), modal) if road is not None and stable and wanted else None
     x0 = _initial_state(initial_state, n, road_profile, stable, P, seed)
-    if check_sampling and P is not None:
+    if check_sampling and P is not None and road is not None:  # P is computed only on a random road
         _warn_if_undersampled(ss, road, P, fs)
     y, X = _recursion(ss, Ad, Bd, modal, road_profile, x0, return_states)
     out = dict(zip(ss.outputs, y))

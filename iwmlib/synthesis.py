@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass, field
+from typing import Any, cast
 
 import numpy as np
 from numpy.polynomial import Polynomial as P
@@ -108,7 +109,8 @@ def _describe(tree: Network, top: bool = False) -> str:
     if isinstance(tree, (Spring, Damper, Inerter)):
         return tree.symbol
     joiner = " ‖ " if isinstance(tree, Parallel) else " – "
-    text = joiner.join(_describe(child) for child in tree.children)
+    connection = cast("Series | Parallel", tree)  # a synthesised tree has no Biquadratic
+    text = joiner.join(_describe(child) for child in connection.children)
     return text if top else f"({text})"
 
 
@@ -183,19 +185,20 @@ class _Names:
             raise ArithmeticError(f"synthesis produced a non-positive element ({kind} = {value!r})")
         sym = f"{kind}{next(self._by_kind[kind])}"
         self.values[sym] = float(value)
-        return {"k": Spring, "c": Damper, "b": Inerter}[kind](sym)
+        classes: dict[str, type[Spring | Damper | Inerter]] = {"k": Spring, "c": Damper, "b": Inerter}
+        return classes[kind](sym)
 
 
 def _flip(kind: str) -> str:
     return "Z" if kind == "Y" else "Y"
 
 
-def _join(kind: str, parts: list[Network]) -> Network:
-    """Parts whose F add (parallel for Y, series for Z)."""
-    parts = [p for p in parts if p is not None]
-    if len(parts) == 1:
-        return parts[0]
-    return Parallel(*parts) if kind == "Y" else Series(*parts)
+def _join(kind: str, parts: list[Network | None]) -> Network:
+    """Parts whose F add (parallel for Y, series for Z); a part None (F = 0) is left out."""
+    kept = [p for p in parts if p is not None]
+    if len(kept) == 1:
+        return kept[0]
+    return Parallel(*kept) if kind == "Y" else Series(*kept)
 
 
 def _constant(kind: str, r: float, names: _Names) -> Network:
@@ -242,22 +245,29 @@ def _foster(n: P, d: P, kind: str, names: _Names):
     return None
 
 
+def _alternate(coef: np.ndarray) -> np.ndarray:
+    """``coef[i] (-1)^i``: p(s) -> p(-s) (and, for the even part's coefficients, s^2 -> -x)."""
+    return coef * (-1.0) ** np.arange(len(coef))
+
+
 def _even_part(n: P, d: P) -> P:
     """Numerator of Re F(j w) as a polynomial in x = w^2 (denominator |d(j w)|^2 >= 0)."""
-    mirror = P(d.coef * (-1.0) ** np.arange(len(d.coef)))
-    mirror_n = P(n.coef * (-1.0) ** np.arange(len(n.coef)))
+    mirror = P(_alternate(d.coef))
+    mirror_n = P(_alternate(n.coef))
     even = (n * mirror + mirror_n * d) / 2.0  # even in s
-    coef = even.coef[0::2] * (-1.0) ** np.arange(len(even.coef[0::2]))  # s^2 = -x
+    coef = _alternate(even.coef[0::2])  # s^2 = -x
     return P(coef)
 
 
 def _min_real_part(n: P, d: P) -> tuple[float, float]:
     """(min over w >= 0 of Re F(j w), the w of the minimum; inf for w = infinity)."""
     num = _even_part(n, d)
-    mirror = P(d.coef * (-1.0) ** np.arange(len(d.coef)))
+    mirror = P(_alternate(d.coef))
     dd = d * mirror
-    den = P(dd.coef[0::2] * (-1.0) ** np.arange(len(dd.coef[0::2])))
-    stationary = (num.deriv() * den - num * den.deriv()).roots() if _degree(num) + _degree(den) > 0 else []
+    den = P(_alternate(dd.coef[0::2]))
+    stationary: np.ndarray | list = (
+        (num.deriv() * den - num * den.deriv()).roots() if _degree(num) + _degree(den) > 0 else []
+    )
     candidates = [0.0] + [
         float(r.real) for r in np.atleast_1d(stationary) if abs(r.imag) <= 1e-9 * abs(r) and r.real > 0
     ]
@@ -333,8 +343,8 @@ def _synthesise(n: P, d: P, kind: str, names: _Names, depth: int = 0) -> Network
     step = _foster(d, n, _flip(kind), names)  # a pole of 1/F: the rest is in series (Y) or parallel (Z)
     if step is not None:
         part, num_inverse, den_inverse = step  # what is left of 1/F
-        rest = _synthesise(num_inverse, den_inverse, _flip(kind), names, depth + 1)
-        return _join(_flip(kind), [part, rest])
+        inverse_rest = _synthesise(num_inverse, den_inverse, _flip(kind), names, depth + 1)
+        return _join(_flip(kind), [part, inverse_rest])
     r, w1 = _min_real_part(n, d)
     scale = max(abs(_value(n, d, 1j * w)) for w in (1e-3, 1.0, 1e3))
     if r > 1e-12 * scale:
@@ -458,7 +468,7 @@ def nearest_layout(num, den, omega: np.ndarray = BAND_OMEGA) -> dict | None:
     den = np.asarray(den, dtype=float) / den[1]
     s = 1j * np.asarray(omega, dtype=float)
     target = np.polyval(num, s) / np.polyval(den, s)
-    best = None
+    best: dict[str, Any] | None = None
     for name in LAYOUTS:
         values = _layout_values(name, num[0], num[1], num[2], den[0], den[2])
         if not values or not all(np.isfinite(v) and 1e-6 <= v <= 1e12 for v in values.values()):

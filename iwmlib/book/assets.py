@@ -39,6 +39,7 @@ import tempfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import IO, cast
 
 __all__ = [
     "ASSETS_DIR",
@@ -268,7 +269,8 @@ def extract(package: Package, tarball: str | os.PathLike, dest: str | os.PathLik
         for member, rel in _members(tar, package):
             target = Path(dest, rel)
             target.parent.mkdir(parents=True, exist_ok=True)
-            with tar.extractfile(member) as src, open(target, "wb") as out:
+            src_file = cast(IO[bytes], tar.extractfile(member))  # not None: _members yields regular files only
+            with src_file as src, open(target, "wb") as out:
                 shutil.copyfileobj(src, out)
             count += 1
     if not count:

@@ -12,6 +12,7 @@ admittance on the imaginary axis.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import cast
 
 import numpy as np
 
@@ -67,12 +68,12 @@ def symbolic_admittance(tree: Network):
         return sp.Symbol(tree.symbol, positive=True)
     if isinstance(tree, Inerter):
         return sp.Symbol(tree.symbol, positive=True) * s
+    if not isinstance(tree, (Parallel, Series)):  # e.g. a Biquadratic (before: AttributeError on .children)
+        raise TypeError(f"no symbolic admittance for {type(tree).__name__}")
     parts = [symbolic_admittance(child) for child in tree.children]
     if isinstance(tree, Parallel):
         return sp.simplify(sp.Add(*parts))
-    if isinstance(tree, Series):
-        return sp.simplify(1 / sp.Add(*(1 / p for p in parts)))
-    raise TypeError(f"no symbolic admittance for {type(tree).__name__}")
+    return sp.simplify(1 / sp.Add(*(1 / p for p in parts)))
 
 
 def layout_admittances(names: Sequence[str] | None = None) -> dict:
@@ -170,7 +171,7 @@ def gap_band_shares(design: Design, model: LumpedModel | None = None, road: Road
 
     full = analytic_rms(design, model, road)["gap"]
     band = analytic_rms(design, model, road, band=(0.0, 25.0))["gap"]
-    jm = evaluate(design, model, road).Jm
+    jm = cast(float, evaluate(design, model, road).Jm)  # not None: the model has a gap (analytic_rms gave it)
     return {"below": (band / full) ** 2, "above": 1 - (band / full) ** 2, "Jm": jm, "band_rms": band, "Jm_H2": full}
 
 

@@ -81,7 +81,7 @@ class ExplorerLink:
         The link's text.
     """
 
-    design: object
+    design: Design | Mapping
     text: str = "open in the live explorer"
 
     def _repr_html_(self) -> str:

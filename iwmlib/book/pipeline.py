@@ -443,7 +443,7 @@ def write_book_numbers(book_dir: Path) -> Path:
     return write_numbers(document, book_dir / NUMBERS_FILE)
 
 
-def _plan(profile, only, parameters, results_dir, book_dir, root):
+def _plan(profile, only, parameters, results_dir, book_dir, root) -> tuple[Path, Path, Path, list[Chapter], dict]:
     """Check the inputs of :func:`reproduce`: (root, book_dir, results, selected chapters, parameters per chapter)."""
     if profile not in PROFILES:
         raise ValueError(f"profile must be one of {', '.join(PROFILES)}, got {profile!r}")

@@ -19,7 +19,7 @@ Everything here only draws; the numbers come from the rest of ``iwmlib``.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING, Iterable, Mapping, Sequence
 
 import numpy as np
 
@@ -27,6 +27,9 @@ from ..model import Design, LumpedModel
 from ..quantities import ELEMENT_NAMES, INDICES, OUTPUTS, SLOT_SYMBOLS
 from ..realisation import state_space
 from ..networks import LAYOUT_DESCRIPTIONS, LAYOUTS, Damper, Inerter, Network, Parallel, Series, Spring
+
+if TYPE_CHECKING:  # pragma: no cover - for type checkers
+    from ..simulate import Response
 
 __all__ = [
     "use_book_style",
@@ -405,8 +408,10 @@ def draw_model(model: LumpedModel, ax=None, *, title: str | None = None, fontsiz
         y0 = attach(lower, x_col, upward=True)
         y1 = attach(upper, x_col, upward=False)
         spring = _SPRING_NAMES.get(pair, "k")
+        tree: Network
         if link.slot:
-            tree = Parallel(Block(f"${SLOT_SYMBOLS[link.slot]}(s)$"), Spring(spring))
+            block = Block(f"${SLOT_SYMBOLS[link.slot]}(s)$")
+            tree = Parallel(block, Spring(spring))  # type: ignore[arg-type]  # the Block is drawn, standing for H(s)
         else:
             tree = Spring(spring)
         natural = network_size(tree)[0]
@@ -542,7 +547,7 @@ def design_label(record_or_design) -> str:
 
 
 def plot_response_comparison(
-    responses: Mapping[str, object],
+    responses: Mapping[str, Response],
     output: str = "gap",
     *,
     psd_estimates: Mapping[str, tuple] | None = None,
@@ -702,7 +707,7 @@ def plot_sensitivity(record: Mapping, ax=None, *, unit_scale: float = 1.0, unit:
     grid = np.asarray(record["grid"], dtype=float) * unit_scale
     rows = 100 * (np.asarray(record["row_factors"]) - 1)
     cols = 100 * (np.asarray(record["column_factors"]) - 1)
-    labels = [f"{ELEMENT_NAMES.get(_axis_element(record, i), '-')} change [%]" for i in (0, 1)]
+    labels = [f"{ELEMENT_NAMES.get(_axis_element(record, i) or '', '-')} change [%]" for i in (0, 1)]
     sym = f"$J_{record['index'][1:]}$"
     if grid.shape[0] > 1 and grid.shape[1] > 1:
         cs = ax.contourf(cols, rows, grid, levels=14, cmap="viridis")

@@ -160,7 +160,7 @@ class Run:
 
     def study(self, name: str, **kwargs):
         """Run (or load from the cache) a study of :mod:`iwmlib.studies` with these parameters."""
-        options = dict(
+        options: dict[str, Any] = dict(
             profile=self.profile,
             params=self.vehicle,
             road=self.road,

@@ -44,6 +44,7 @@ import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Any, cast
 
 import numpy as np
 
@@ -390,7 +391,7 @@ class BatchEvaluator:
         self._jm_omega = omega
         self._omega_ref = float(max(omega.max(), 1.0))
         self._x = (omega / self._omega_ref) ** 2
-        self._weights_cache: dict[tuple, object] = {}
+        self._weights_cache: dict[tuple, Any] = {}  # (weights, key), (names, weights) or None, by key
         self._columns_by_slot: dict[str, list[tuple[str, int]]] = {}
         for col, name in enumerate(self.parameter_names):
             slot, sym = name.split(".")
@@ -734,7 +735,8 @@ class BatchEvaluator:
         product = poly.mul(acc, wn)[:, : num_w.shape[-1]]
         num_w[:, 0, : product.shape[-1]] = product
         if not check:
-            return h2_squared(num_w, den_w), np.zeros((len(den), 1)), num_w, den_w
+            h2 = cast(np.ndarray, h2_squared(num_w, den_w))  # without error bounds: the array alone
+            return h2, np.zeros((len(den), 1)), num_w, den_w
         rounding = COEFFICIENT_ROUNDING
         den_err = poly.mul(polys["den_error"], np.abs(wd)) + rounding * poly.mul(np.abs(den), np.abs(wd))
         acc_err = poly.mul(polys["acceleration_error"], np.abs(wn)) + rounding * poly.mul(np.abs(acc), np.abs(wn))

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 from fractions import Fraction
+from typing import cast
 
 import numpy as np
 
@@ -248,7 +249,7 @@ def exact_indices(
     transfer = exact_transfer(design, model)
     values: dict[str, float | None] = {"Jm": None, "Jm_H2": None}
     stable = True
-    wn, wd = ([Fraction(v) for v in c] for c in wk_polynomials())  # the weighting's float coefficients, exactly
+    wn, wd = (tuple(Fraction(v) for v in c) for c in wk_polynomials())  # the weighting's float coefficients, exactly
     acc_num, acc_den = transfer["acceleration"]
     weighted = _reduced(p_mul(acc_num, wn), p_mul(acc_den, wd))
     for name, (num, den) in [*transfer.items(), ("weighted", weighted)]:
@@ -256,11 +257,12 @@ def exact_indices(
         stable &= math.isfinite(h2)
         values["J1_Wk" if name == "weighted" else EXACT_OUTPUTS[name]] = road.h2_scale * math.sqrt(h2)
     if "gap" in transfer:
-        if math.isfinite(values["Jm_H2"]):
+        if math.isfinite(cast(float, values["Jm_H2"])):  # set from transfer["gap"] above
             omega = jm_grid() if jm_omega is None else np.asarray(jm_omega, dtype=float)
             total = _jm_sum(*transfer["gap"], omega)
             values["Jm"] = math.sqrt(2.0 * math.pi * road.speed * road.kappa * jm_step(omega) * total)
         else:
             values["Jm"] = math.inf
-    indices = Indices(values["J1"], values["J3"], values["Jm"], values["Jm_H2"], values["J1_Wk"], values["J2"])
+    j1, j3 = cast(float, values["J1"]), cast(float, values["J3"])  # every transfer has these outputs
+    indices = Indices(j1, j3, values["Jm"], values["Jm_H2"], values["J1_Wk"], values["J2"])
     return indices, bool(stable)

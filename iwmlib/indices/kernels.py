@@ -139,7 +139,7 @@ def _two_sum(a: float, b: float) -> tuple[float, float]:  # pragma: no cover - c
 def _two_prod(a: float, b: float) -> tuple[float, float]:  # pragma: no cover - compiled
     """p, e with p = fl(a b) and p + e = a b exactly."""
     p = a * b
-    return p, _fma(a, b, -p)
+    return p, _fma(a, b, -p)  # type: ignore[call-arg]  # numba intrinsic: numba passes typingctx
 
 
 @numba.njit(cache=True, inline="always", error_model="numpy")
@@ -335,8 +335,8 @@ def h2_solve(
                     ph, pl = _two_prod(b[i], b[2 * m - i])
                     if (2 * m - i) % 2 == 1:
                         ph, pl = -ph, -pl
-                    hi, q = _two_sum(hi, ph)
-                    lo += pl + q
+                    hi, e = _two_sum(hi, ph)
+                    lo += pl + e
                 r_hi[m], r_lo[m] = _two_sum(hi / row[m], lo / row[m])
             for m in range(n):
                 work[m] = r_hi[m]
@@ -352,8 +352,8 @@ def h2_solve(
                     lo = r_lo[m]
                     for j in range(max(0, 2 * m - n), min(n - 1, 2 * m) + 1):
                         ph, pl = _two_prod(-mat[m, j], y[j])
-                        hi, q = _two_sum(hi, ph)
-                        lo += pl + q
+                        hi, e = _two_sum(hi, ph)
+                        lo += pl + e
                     work[m] = hi + lo
                 _lu_solve(lu, piv, work)
                 for m in range(n):

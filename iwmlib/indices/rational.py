@@ -411,10 +411,10 @@ def exact_transfer_polynomials(model: LumpedModel) -> dict:
     raw: dict[tuple, dict] = {}
     for subset, Z in matrices.items():
         Zi = [[tuple(int(v * scale) for v in entry) for entry in row] for row in Z]
-        parts = {"det": _int_determinant(Zi)}
+        parts: dict[str | int, tuple] = {"det": _int_determinant(Zi)}  # "det", and a cofactor by column
         for j in columns:
-            sub = [[entry for c, entry in enumerate(row) if c != j] for r, row in enumerate(Zi) if r != t]
-            minor = _int_determinant(sub)
+            reduced = [[entry for c, entry in enumerate(row) if c != j] for r, row in enumerate(Zi) if r != t]
+            minor = _int_determinant(reduced)
             parts[j] = minor if (t + j) % 2 == 0 else tuple(-v for v in minor)
         raw[subset] = parts
     # Moebius inversion over the subset lattice, part by part

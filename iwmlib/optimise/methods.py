@@ -10,6 +10,8 @@ key with :data:`SCHEMA_VERSION`.
 
 from __future__ import annotations
 
+from typing import cast
+
 import numpy as np
 
 from .problem import Budget
@@ -211,7 +213,7 @@ def _paper(search: _Search, budget: Budget, seed: int, start_points: list[dict[s
     local_seed = int(rng.integers(2**31))
 
     def cascade(search: _Search, x0: np.ndarray) -> None:
-        remaining = search.limit_evaluations - search.evaluations
+        remaining = cast(int, search.limit_evaluations) - search.evaluations  # set by _run_local
         search.limit_evaluations = search.evaluations + remaining // 2
         try:
             found = pymoo_minimize(

@@ -14,7 +14,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field
 from functools import cached_property, lru_cache
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -360,7 +360,8 @@ class Problem:
         out = {f"{slot}.k": 0.0 for slot, name in self.layouts.items() if name in PARALLEL_SPRING_LAYOUTS}
         for slot, name in self.network_layouts.items():
             if name.endswith(NONIDEAL):
-                out.update(dict(zip((f"{slot}.{sym}" for sym in PARASITIC_SYMBOLS), self.parasitics)))
+                pair = cast(tuple[float, float], self.parasitics)  # a non-ideal layout only with parasitics
+                out.update(dict(zip((f"{slot}.{sym}" for sym in PARASITIC_SYMBOLS), pair)))
         return out
 
     @cached_property

@@ -14,6 +14,7 @@ import math
 import warnings
 from collections.abc import Mapping, Sequence
 from functools import lru_cache
+from typing import cast
 
 import numpy as np
 
@@ -137,7 +138,7 @@ class _Search:
         X = np.atleast_2d(np.asarray(X, dtype=float))
         if self.limit_evaluations is not None and self.evaluations >= self.limit_evaluations:
             raise _BudgetExhausted
-        values = self.indices(self.element_values(X))
+        values = cast(dict[str, np.ndarray], self.indices(self.element_values(X)))  # objective, limits: computed
         self.evaluations += len(X)
         with np.errstate(all="ignore"):
             obj = np.log10(values[self.problem.objective] / self.default[self.problem.objective])

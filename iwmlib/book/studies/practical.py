@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import cast
 
 import numpy as np
 
@@ -49,7 +50,8 @@ def ride_table(optima: Mapping[str, Mapping], model: LumpedModel, road: Road, ca
         (HEADLINE_LABELS[h], design_from_record(rec)) for h, rec in optima.items()
     ]:
         ind = evaluate(design, model, road)
-        rows.append([label, fmt(ind.J1), fmt(ind.J1_Wk), fmt(INDICES["J2"].display(ind.J2))])
+        j2 = cast(float, ind.J2)  # evaluate computes the ride indices
+        rows.append([label, fmt(ind.J1), fmt(ind.J1_Wk), fmt(INDICES["J2"].display(j2))])
     return Table(["design", "$J_1$ [m/s²]", "$J_{1,W_k}$ [m/s²]", "$J_2$ [mm]"], rows, caption, "", "lrrr")
 
 
