@@ -92,3 +92,14 @@ def test_exact_route_is_the_default_and_agrees_with_the_batch_route(capsys):
     batch = json.loads(out2)
     assert code == code2 == 0
     assert all(abs(exact[k] / batch[k] - 1) < 1e-13 for k in exact)
+
+
+def test_numbers_empty_file_means_the_default(tmp_path):  # --expected "" crashed (a None project root)
+    import argparse
+
+    from iwmlib.book.chapters import project_root
+    from iwmlib.cli import _numbers_paths
+
+    expected, built = _numbers_paths(argparse.Namespace(expected="", built=str(tmp_path / "numbers.json")))
+    assert expected == project_root() / "book" / "numbers.expected.json"
+    assert built == tmp_path / "numbers.json"

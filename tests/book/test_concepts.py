@@ -4,13 +4,25 @@ import numpy as np
 import pytest
 
 import iwmlib as iwm
-from iwmlib.book.concepts import admittance_agreement, gap_band_shares, layout_admittances, running_rms
+from iwmlib.book.concepts import (
+    admittance_agreement,
+    gap_band_shares,
+    layout_admittances,
+    running_rms,
+    symbolic_admittance,
+)
+from iwmlib.networks import Biquadratic
 
 
 def test_symbolic_admittances_are_the_libraries():
     admittances = layout_admittances(["I-1", "III-4", "III-7"])
     assert set(admittances) == {"I-1", "III-4", "III-7"}
     assert admittance_agreement(admittances, points=10) < 1e-12
+
+
+def test_symbolic_admittance_refuses_a_biquadratic():  # it raised AttributeError (no .children)
+    with pytest.raises(TypeError, match="no symbolic admittance for Biquadratic"):
+        symbolic_admittance(Biquadratic())
 
 
 def test_running_rms():
