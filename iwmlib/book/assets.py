@@ -39,6 +39,7 @@ import tempfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import IO, cast
 
 __all__ = [
     "ASSETS_DIR",
@@ -195,8 +196,16 @@ def default_cache_dir() -> Path:
 def _npm_pack(package: Package, npm: str, into: Path, timeout: float) -> Path:
     """``npm pack name@version`` into ``into``; the path of the tarball written."""
     command = [
-        npm, "pack", package.spec, "--json", "--ignore-scripts", "--prefer-offline",
-        "--fetch-retries=1", "--fetch-timeout=60000", "--pack-destination", str(into),
+        npm,
+        "pack",
+        package.spec,
+        "--json",
+        "--ignore-scripts",
+        "--prefer-offline",
+        "--fetch-retries=1",
+        "--fetch-timeout=60000",
+        "--pack-destination",
+        str(into),
     ]
     try:
         proc = subprocess.run(command, check=False, capture_output=True, text=True, timeout=timeout, cwd=str(into))
@@ -254,10 +263,10 @@ def _members(tar: tarfile.TarFile, package: Package):
     for member in tar.getmembers():
         if not member.isfile() or not member.name.startswith("package/"):
             continue
-        path = member.name[len("package/"):]
+        path = member.name[len("package/") :]
         if ".." in Path(path).parts or not any(fnmatch.fnmatch(path, pattern) for pattern in package.files):
             continue
-        rel = path[len(package.strip):] if package.strip and path.startswith(package.strip) else path
+        rel = path[len(package.strip) :] if package.strip and path.startswith(package.strip) else path
         yield member, Path(VENDOR, package.dest, rel)
 
 
@@ -268,7 +277,8 @@ def extract(package: Package, tarball: str | os.PathLike, dest: str | os.PathLik
         for member, rel in _members(tar, package):
             target = Path(dest, rel)
             target.parent.mkdir(parents=True, exist_ok=True)
-            with tar.extractfile(member) as src, open(target, "wb") as out:
+            src_file = cast(IO[bytes], tar.extractfile(member))  # not None: _members yields regular files only
+            with src_file as src, open(target, "wb") as out:
                 shutil.copyfileobj(src, out)
             count += 1
     if not count:
@@ -291,7 +301,9 @@ def installed(dest: str | os.PathLike, packages: Sequence[Package] | None = None
     if manifest.get("packages") != _fingerprint(packages):
         return False
     needed = [MATHJAX_PATH, *IPYWIDGETS_JS]
-    return all((dest / rel).is_file() for rel in needed) and all((dest / rel).is_file() for rel in manifest.get("files", []))
+    return all((dest / rel).is_file() for rel in needed) and all(
+        (dest / rel).is_file() for rel in manifest.get("files", [])
+    )
 
 
 def _write_tree(dest: Path, tarballs: Sequence[tuple[Package, Path]]) -> None:

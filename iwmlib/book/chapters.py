@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Mapping, Sequence
 
 __all__ = ["Chapter", "CHAPTERS", "project_root", "resolve_chapters"]
 
@@ -72,7 +72,9 @@ CHAPTERS: tuple[Chapter, ...] = (
         "beyond the paper: J1-Jm, J3-Jm and J1-J3 trade-off fronts",
         ("strut", "relaxation", "all", "pareto"),
     ),
-    Chapter("passive_bound", "12_passive_bound", "beyond the paper: the passive bound of degree two", ("passive_bound",)),
+    Chapter(
+        "passive_bound", "12_passive_bound", "beyond the paper: the passive bound of degree two", ("passive_bound",)
+    ),
     Chapter(
         "robustness",
         "13_robustness",
@@ -88,7 +90,13 @@ CHAPTERS: tuple[Chapter, ...] = (
     ),
 )
 
-_ALIASES = {"benchmark": "model", "bush": "bushes", "all_jm": "jm_all", "simulation": "road", "sensitivities": "sensitivity"}
+_ALIASES = {
+    "benchmark": "model",
+    "bush": "bushes",
+    "all_jm": "jm_all",
+    "simulation": "road",
+    "sensitivities": "sensitivity",
+}
 
 
 def project_root(start: str | os.PathLike | None = None) -> Path:
@@ -125,11 +133,7 @@ def resolve_chapters(names: str | Sequence[str] | None) -> list[Chapter]:
     for item in names:
         for name in filter(None, (part.strip() for part in item.split(","))):
             key = _ALIASES.get(name.lower(), name.lower()).removesuffix(".ipynb")
-            match = [
-                ch
-                for ch in CHAPTERS
-                if key in (ch.short, ch.stem, ch.number, ch.number.lstrip("0"), ch.stem[3:])
-            ]
+            match = [ch for ch in CHAPTERS if key in (ch.short, ch.stem, ch.number, ch.number.lstrip("0"), ch.stem[3:])]
             if not match:
                 known = ", ".join(f"{ch.short} ({ch.number})" for ch in CHAPTERS)
                 raise ValueError(f"unknown chapter {name!r}; chapters: {known}")

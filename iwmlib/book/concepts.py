@@ -12,6 +12,7 @@ admittance on the imaginary axis.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import cast
 
 import numpy as np
 
@@ -67,12 +68,12 @@ def symbolic_admittance(tree: Network):
         return sp.Symbol(tree.symbol, positive=True)
     if isinstance(tree, Inerter):
         return sp.Symbol(tree.symbol, positive=True) * s
+    if not isinstance(tree, (Parallel, Series)):  # e.g. a Biquadratic (before: AttributeError on .children)
+        raise TypeError(f"no symbolic admittance for {type(tree).__name__}")
     parts = [symbolic_admittance(child) for child in tree.children]
     if isinstance(tree, Parallel):
         return sp.simplify(sp.Add(*parts))
-    if isinstance(tree, Series):
-        return sp.simplify(1 / sp.Add(*(1 / p for p in parts)))
-    raise TypeError(f"no symbolic admittance for {type(tree).__name__}")
+    return sp.simplify(1 / sp.Add(*(1 / p for p in parts)))
 
 
 def layout_admittances(names: Sequence[str] | None = None) -> dict:
@@ -105,7 +106,9 @@ def admittance_agreement(admittances: Mapping[str, object], points: int = 50, se
     for name, expr in admittances.items():
         syms = symbols(LAYOUTS[name])
         fn = sp.lambdify([s, *(sp.Symbol(x, positive=True) for x in syms)], expr, "numpy")
-        values = {x: 10.0 ** rng.uniform({"k": 2, "c": 1, "b": -1}[x], {"k": 8, "c": 6, "b": 5}[x], points) for x in syms}
+        values = {
+            x: 10.0 ** rng.uniform({"k": 2, "c": 1, "b": -1}[x], {"k": 8, "c": 6, "b": 5}[x], points) for x in syms
+        }
         sv = 10.0 ** rng.uniform(-1, 3, points) * np.exp(1j * rng.uniform(0.0, np.pi / 2, points))
         ours = admittance(LAYOUTS[name], values, sv)
         theirs = fn(sv, *(values[x] for x in syms))
@@ -119,7 +122,9 @@ def running_rms(t: np.ndarray, y: np.ndarray) -> np.ndarray:
     return np.sqrt(np.cumsum(y**2) / np.arange(1, y.size + 1))
 
 
-def plot_running_rms(t: np.ndarray, y: np.ndarray, index: float, sigma: float, name: str, unit: str, figsize=(8.5, 3.4)):
+def plot_running_rms(
+    t: np.ndarray, y: np.ndarray, index: float, sigma: float, name: str, unit: str, figsize=(8.5, 3.4)
+):
     """The running RMS of a simulated output against its index, with the ±2σ band of a record that long.
 
     ``sigma`` is the relative standard error of the RMS of a record of 1 s
@@ -130,7 +135,9 @@ def plot_running_rms(t: np.ndarray, y: np.ndarray, index: float, sigma: float, n
     fig, ax = plt.subplots(figsize=figsize)
     keep = t >= t[-1] / 200
     band = 2 * sigma / np.sqrt(t[keep])
-    ax.fill_between(t[keep], index * (1 - band), index * (1 + band), color="0.85", label="index ± 2σ of a record this long")
+    ax.fill_between(
+        t[keep], index * (1 - band), index * (1 + band), color="0.85", label="index ± 2σ of a record this long"
+    )
     ax.plot(t[keep], running_rms(t, y)[keep], lw=1.2, label="RMS of the simulated record so far")
     ax.axhline(index, color="k", lw=1.0, ls="--", label="index (H2 norm)")
     ax.set_xscale("log")
@@ -170,11 +177,13 @@ def gap_band_shares(design: Design, model: LumpedModel | None = None, road: Road
 
     full = analytic_rms(design, model, road)["gap"]
     band = analytic_rms(design, model, road, band=(0.0, 25.0))["gap"]
-    jm = evaluate(design, model, road).Jm
+    jm = cast(float, evaluate(design, model, road).Jm)  # not None: the model has a gap (analytic_rms gave it)
     return {"below": (band / full) ** 2, "above": 1 - (band / full) ** 2, "Jm": jm, "band_rms": band, "Jm_H2": full}
 
 
-def plot_gap_psd(designs: Mapping[str, Design], model: LumpedModel | None = None, road: Road | None = None, figsize=(8.5, 3.6)):
+def plot_gap_psd(
+    designs: Mapping[str, Design], model: LumpedModel | None = None, road: Road | None = None, figsize=(8.5, 3.6)
+):
     """The gap deformation's PSD of each design, the 25 Hz band of Jm shaded."""
     import matplotlib.pyplot as plt
 
@@ -201,7 +210,13 @@ def plot_positive_real(curves: Mapping[str, tuple[Sequence[float], Sequence[floa
     for label, (num, den) in curves.items():
         y = np.polyval(num, 1j * w) / np.polyval(den, 1j * w)
         pr = bool(is_positive_real_biquadratic(num, den))
-        ax.semilogx(w, y.real, lw=1.4, ls="-" if pr else "--", label=f"{label}: {'positive real' if pr else 'not positive real'}")
+        ax.semilogx(
+            w,
+            y.real,
+            lw=1.4,
+            ls="-" if pr else "--",
+            label=f"{label}: {'positive real' if pr else 'not positive real'}",
+        )
     ax.axhline(0.0, color="k", lw=0.8)
     ax.set_xlabel("ω [rad/s]")
     ax.set_ylabel("Re Y(jω) [N s/m]")

@@ -10,8 +10,9 @@ import ast
 import json
 import math
 import os
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 from ..quantities import DEFAULT_KAPPA, DEFAULT_SPEED_KMH
 
@@ -189,7 +190,9 @@ def check_parameters(shell=None) -> list[str]:
     if shell is None:
         return []
     history = list(shell.user_ns.get("In", []))
-    injected_at = [i for i, src in enumerate(history) if isinstance(src, str) and src.lstrip().startswith("# Parameters\n")]
+    injected_at = [
+        i for i, src in enumerate(history) if isinstance(src, str) and src.lstrip().startswith("# Parameters\n")
+    ]
     if not injected_at:
         return []
     at = injected_at[-1]

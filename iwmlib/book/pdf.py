@@ -44,8 +44,9 @@ def missing_chapters(book_dir: Path) -> list:
     return [ch for ch in CHAPTERS if not (book_dir / "book" / "chapters" / ch.filename).is_file()]
 
 
-def print_to_pdf(html: Path, pdf: Path, chromium: str, *, offline: bool = True, budget_ms: int = 30000,
-                 timeout: float = 300.0) -> None:
+def print_to_pdf(
+    html: Path, pdf: Path, chromium: str, *, offline: bool = True, budget_ms: int = 30000, timeout: float = 300.0
+) -> None:
     """Print ``html`` to ``pdf`` (written atomically) with headless Chromium.
 
     ``offline`` makes every host name unresolvable, so nothing is fetched
@@ -55,10 +56,19 @@ def print_to_pdf(html: Path, pdf: Path, chromium: str, *, offline: bool = True, 
     tmp = pdf.with_name(f".{pdf.name}.{os.getpid()}.tmp")
     profile = pdf.parent / f".chromium-profile-{os.getpid()}"
     command = [
-        chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-        "--disable-component-update", "--disable-sync", "--no-first-run", f"--user-data-dir={profile}",
-        f"--virtual-time-budget={budget_ms}", "--run-all-compositor-stages-before-draw",
-        "--no-pdf-header-footer", f"--print-to-pdf={tmp}",
+        chromium,
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--no-first-run",
+        f"--user-data-dir={profile}",
+        f"--virtual-time-budget={budget_ms}",
+        "--run-all-compositor-stages-before-draw",
+        "--no-pdf-header-footer",
+        f"--print-to-pdf={tmp}",
     ]
     if offline:
         command.append("--host-resolver-rules=MAP * ~NOTFOUND")
@@ -132,8 +142,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     """``python -m iwmlib.book.pdf [--book-dir DIR] [--profile full]``."""
     parser = argparse.ArgumentParser(prog="python -m iwmlib.book.pdf", description=__doc__.splitlines()[0])
     parser.add_argument("--book-dir", default=None, help="book directory (default: the project root)")
-    parser.add_argument("--profile", choices=("quick", "full"), default="full",
-                        help="profile for chapters that must be run first (default: full)")
+    parser.add_argument(
+        "--profile",
+        choices=("quick", "full"),
+        default="full",
+        help="profile for chapters that must be run first (default: full)",
+    )
     args = parser.parse_args(argv)
     start = time.perf_counter()
     try:

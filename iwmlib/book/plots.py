@@ -18,20 +18,24 @@ Everything here only draws; the numbers come from the rest of ``iwmlib``.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..model import Design, LumpedModel
+from ..networks import LAYOUT_DESCRIPTIONS, LAYOUTS, Damper, Inerter, Network, Parallel, Series, Spring
 from ..quantities import OUTPUTS, SLOT_SYMBOLS
 from ..realisation import state_space
-from ..networks import LAYOUT_DESCRIPTIONS, LAYOUTS, Damper, Inerter, Network, Parallel, Series, Spring
-from .studies.relaxation import plot_relaxation
-from .studies.sensitivity import plot_sensitivity, sensitivity_panels
 from .studies.pareto import plot_pareto_fronts
 from .studies.passive_bound import plot_bound_admittances
+from .studies.relaxation import plot_relaxation
 from .studies.robustness import plot_robustness
+from .studies.sensitivity import plot_sensitivity, sensitivity_panels
+
+if TYPE_CHECKING:  # pragma: no cover - for type checkers
+    from ..simulate import Response
 
 __all__ = [
     "use_book_style",
@@ -51,6 +55,7 @@ __all__ = [
     "plot_bound_admittances",
     "plot_robustness",
 ]
+
 
 def use_book_style() -> None:
     """Matplotlib settings for the book: readable fonts, crisp PNGs, light grids."""
@@ -391,8 +396,16 @@ def draw_model(model: LumpedModel, ax=None, *, title: str | None = None, fontsiz
     for name in model.node_names:
         x, y = geo[name]
         ax.add_patch(
-            FancyBboxPatch((x - _BOX_W / 2, y - _BOX_H / 2), _BOX_W, _BOX_H, boxstyle="round,pad=0.02",
-                           fc="#dfe8f3", ec="black", lw=1.2, zorder=2)
+            FancyBboxPatch(
+                (x - _BOX_W / 2, y - _BOX_H / 2),
+                _BOX_W,
+                _BOX_H,
+                boxstyle="round,pad=0.02",
+                fc="#dfe8f3",
+                ec="black",
+                lw=1.2,
+                zorder=2,
+            )
         )
         label = _MASS_LABEL.get(name, name)
         size = fontsize - 1 if len(label) < 24 else fontsize - 2.5
@@ -415,19 +428,38 @@ def draw_model(model: LumpedModel, ax=None, *, title: str | None = None, fontsiz
         y0 = attach(lower, x_col, upward=True)
         y1 = attach(upper, x_col, upward=False)
         spring = _SPRING_NAMES.get(pair, "k")
+        tree: Network
         if link.slot:
-            tree = Parallel(Block(f"${SLOT_SYMBOLS[link.slot]}(s)$"), Spring(spring))
+            block = Block(f"${SLOT_SYMBOLS[link.slot]}(s)$")
+            tree = Parallel(block, Spring(spring))  # type: ignore[arg-type]  # the Block is drawn, standing for H(s)
         else:
             tree = Spring(spring)
         natural = network_size(tree)[0]
         scale = min(1.0, (y1 - y0) / natural)
-        draw_network(tree, ax, origin=(x_col, y0), length=(y1 - y0) / scale, vertical=True,
-                     labels={spring: f"${spring}$"}, fontsize=fontsize, terminals=False, scale=scale)
+        draw_network(
+            tree,
+            ax,
+            origin=(x_col, y0),
+            length=(y1 - y0) / scale,
+            vertical=True,
+            labels={spring: f"${spring}$"},
+            fontsize=fontsize,
+            terminals=False,
+            scale=scale,
+        )
     # tyre spring to the road
     xt, yt = geo[model.node_names[model.tyre_node]]
     y_road = yt - _BOX_H / 2 - 1.0
-    draw_network(Spring("k1"), ax, origin=(xt, y_road), length=1.0, vertical=True, labels={"k1": "$k_1$"},
-                 fontsize=fontsize, terminals=False)
+    draw_network(
+        Spring("k1"),
+        ax,
+        origin=(xt, y_road),
+        length=1.0,
+        vertical=True,
+        labels={"k1": "$k_1$"},
+        fontsize=fontsize,
+        terminals=False,
+    )
     ax.plot([xt - 1.0, xt + 1.0], [y_road, y_road], color="black", lw=1.2)
     for xh in np.linspace(xt - 0.95, xt + 0.9, 10):
         ax.plot([xh, xh - 0.15], [y_road, y_road - 0.15], color="black", lw=0.8)
@@ -525,7 +557,9 @@ def plot_frequency_responses(
         flat[n].legend(handles, labels, loc="center", frameon=False, fontsize=11)
         fig.tight_layout()
     else:
-        fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 4), frameon=False, bbox_to_anchor=(0.5, -0.02))
+        fig.legend(
+            handles, labels, loc="lower center", ncol=min(len(labels), 4), frameon=False, bbox_to_anchor=(0.5, -0.02)
+        )
         fig.tight_layout(rect=(0, 0.08, 1, 1))
     return fig
 
@@ -551,7 +585,7 @@ def design_label(record_or_design) -> str:
 
 
 def plot_response_comparison(
-    responses: Mapping[str, object],
+    responses: Mapping[str, Response],
     output: str = "gap",
     *,
     psd_estimates: Mapping[str, tuple] | None = None,
@@ -678,8 +712,15 @@ def plot_gap_psds(
     for label, design in designs.items():
         ax.loglog(f, analytic_psd(design, model, road, f)["gap"] * 1e12, label=label)
     ax.axvline(band_hz, color="0.4", ls="--", lw=1)
-    ax.text(band_hz * 1.08, 0.97, f"{band_hz:g} Hz: end of the $J_m$ band", transform=ax.get_xaxis_transform(),
-            va="top", fontsize=8, color="0.3")
+    ax.text(
+        band_hz * 1.08,
+        0.97,
+        f"{band_hz:g} Hz: end of the $J_m$ band",
+        transform=ax.get_xaxis_transform(),
+        va="top",
+        fontsize=8,
+        color="0.3",
+    )
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("gap deformation PSD [µm²/Hz]")
     ax.legend(fontsize=8)

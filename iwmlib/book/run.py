@@ -17,9 +17,10 @@ import dataclasses
 import math
 import os
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 
@@ -96,7 +97,7 @@ class Run:
         self.results_dir = resolve_results_dir(self.results_dir)
 
     @classmethod
-    def from_namespace(cls, namespace: Mapping[str, Any], check: bool = True) -> "Run":
+    def from_namespace(cls, namespace: Mapping[str, Any], check: bool = True) -> Run:
         """Read the common parameters from a notebook's globals (after checking them)."""
         if check:
             check_parameters()
@@ -107,7 +108,7 @@ class Run:
             raise ValueError(f"kappa must be a number [m^3/cycle], got {values['kappa']!r}")
         return cls(**values)
 
-    def with_kappa(self, kappa: float) -> "Run":
+    def with_kappa(self, kappa: float) -> Run:
         """This run on a road of roughness ``kappa`` [m^3/cycle] (e.g. an ISO 8608 class)."""
         return dataclasses.replace(self, kappa=kappa, params=dict(self.params), extra=dict(self.extra))
 
@@ -152,15 +153,19 @@ class Run:
     def paper_note(self) -> str:
         """A sentence for table notes saying whether the paper's values apply to this run."""
         if not self.is_default:
-            return "This run's vehicle, speed or roughness differ from the paper's, so the paper's values are not shown."
+            return (
+                "This run's vehicle, speed or roughness differ from the paper's, so the paper's values are not shown."
+            )
         if self.profile == "quick":
-            return ("Quick profile: small optimisation budgets and a subset of the layouts, so the results are rougher "
-                    "than the full profile's and may miss the paper's optimum.")
+            return (
+                "Quick profile: small optimisation budgets and a subset of the layouts, so the results are rougher "
+                "than the full profile's and may miss the paper's optimum."
+            )
         return "Paper values as reported in its text (its tables are lost)."
 
     def study(self, name: str, **kwargs):
         """Run (or load from the cache) a study of :mod:`iwmlib.studies` with these parameters."""
-        options = dict(
+        options: dict[str, Any] = dict(
             profile=self.profile,
             params=self.vehicle,
             road=self.road,
@@ -201,7 +206,11 @@ class Run:
 
     def _note_result_file(self, name: str, options: Mapping[str, Any]) -> None:
         """Remember the stored run of study ``name`` (for the figure captions, see :meth:`summary`)."""
-        kwargs = {k: options[k] for k in ("params", "road", "method", "seed", "results_dir", "layouts", "options") if k in options}
+        kwargs = {
+            k: options[k]
+            for k in ("params", "road", "method", "seed", "results_dir", "layouts", "options")
+            if k in options
+        }
         path = studies.result_path(name, options["profile"], **kwargs)
         try:
             shown = os.path.relpath(path, project_root())
@@ -257,7 +266,10 @@ class Run:
             ["optimisation profile", self.profile],
             ["vehicle speed V [km/h]", f"{self.speed_kmh:g}"],
             ["road roughness κ [m³/cycle]", f"{self.kappa:g}"],
-            ["vehicle parameter overrides", ", ".join(f"{k} = {v:g}" for k, v in self.params.items()) or "none (Table 1)"],
+            [
+                "vehicle parameter overrides",
+                ", ".join(f"{k} = {v:g}" for k, v in self.params.items()) or "none (Table 1)",
+            ],
             ["optimiser method, seed", f"{self.method}, {self.seed}"],
         ]
         for key, value in self.extra.items():

@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import html
 import math
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any
 
 from ..parameters import PARAMETER_DESCRIPTIONS, TABLE1_PROVENANCE, VehicleParameters
 from ..quantities import ELEMENT_UNITS, INDICES, RIDE_INDICES, SLOT_SYMBOLS, SLOTS, index_label
@@ -406,14 +407,20 @@ def fullband_table(optima: Sequence[Mapping], caption: str = "", note: str = "")
     Columns: problem, design, optimised absorbers, J1 [m/s²], J3 [N], Jm and
     Jm_H2 [µm] with their change against the default, active constraints.
     """
-    header = ["problem", "design", "optimised absorbers", "$J_1$ [m/s²]", "$J_3$ [N]", "$J_m$ [µm]",
-              "$J_{m,H_2}$ [µm]", "active constraints"]
+    header = [
+        "problem",
+        "design",
+        "optimised absorbers",
+        "$J_1$ [m/s²]",
+        "$J_3$ [N]",
+        "$J_m$ [µm]",
+        "$J_{m,H_2}$ [µm]",
+        "active constraints",
+    ]
     rows = []
     for item in optima:
         rec = item["record"]
-        gap = [
-            f"{fmt(INDICES[i].display(rec[i]))} ({percent(rec['improvement'][i])})" for i in ("Jm", "Jm_H2")
-        ]
+        gap = [f"{fmt(INDICES[i].display(rec[i]))} ({percent(rec['improvement'][i])})" for i in ("Jm", "Jm_H2")]
         active = ", ".join(f"${INDICES[a].tex}$" for a in rec.get("active_constraints") or []) or "none"
         rows.append([item["problem"], item["design"], design_text(rec), fmt(rec["J1"]), fmt(rec["J3"]), *gap, active])
     return Table(header, rows, caption, note, "lllrrrrl")
@@ -569,12 +576,27 @@ def robustness_table(
     paper : mapping of str to float or None
         Headline -> the paper's change [%] (None: not shown).
     """
-    header = ["headline", "index", "base vehicle, its study", "base vehicle, this protocol",
-              "all draws: median [quartiles] (range)", "Eq. 7-consistent draws", "paper"]
+    header = [
+        "headline",
+        "index",
+        "base vehicle, its study",
+        "base vehicle, this protocol",
+        "all draws: median [quartiles] (range)",
+        "Eq. 7-consistent draws",
+        "paper",
+    ]
     rows = []
     for dist in distributions:
         headline = dist["headline"]
-        rows.append([headline, f"${INDICES[dist['index']].tex}$", percent(base.get(headline)),
-                     percent(dist["nominal"]), _spread_text(dist["random"]), _spread_text(dist["eq7"]),
-                     percent(paper.get(headline))])
+        rows.append(
+            [
+                headline,
+                f"${INDICES[dist['index']].tex}$",
+                percent(base.get(headline)),
+                percent(dist["nominal"]),
+                _spread_text(dist["random"]),
+                _spread_text(dist["eq7"]),
+                percent(paper.get(headline)),
+            ]
+        )
     return Table(header, rows, caption, note, "llrrrrr")

@@ -287,7 +287,9 @@ def run_study(
         If the results directory cannot be written and something had to be
         computed or stored, or the Dask scheduler cannot be reached.
     """
-    inputs = dict(params=params, road=road, method=method, seed=seed, results_dir=results_dir, layouts=layouts)
+    inputs: dict[str, Any] = dict(
+        params=params, road=road, method=method, seed=seed, results_dir=results_dir, layouts=layouts
+    )
     return _run(RunSpec(name, profile, **inputs, options=options, dask=dask, n_jobs=n_jobs, progress=progress))
 
 

@@ -150,7 +150,7 @@ def dask_client(target: Any):
             n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=None
         )
         client = Client(cluster, set_as_default=False)
-        client._iwm_owns_cluster = True
+        client._iwm_owns_cluster = True  # type: ignore[attr-defined]  # our mark: close the cluster we made
     else:
         try:
             client = Client(target, timeout=CONNECT_TIMEOUT_S, set_as_default=False)

@@ -22,7 +22,7 @@ import warnings
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from ..cache import JsonCache, cache_key
 from ..indices import IllConditionedWarning, evaluate
@@ -288,7 +288,7 @@ def _plausible_evaluations(record: Mapping, task: Task) -> bool:
     budget, dim = task.budget, len(task.problem.variables)
     size = max(5, budget.population * dim)
     most = size * (budget.generations + 2) + budget.local_evaluations + 4 * dim + 2
-    return 1 <= first <= total <= most
+    return 1 <= cast(int, first) <= cast(int, total) <= most  # integers: checked above
 
 
 #: Fields of a record that follow from its design and its problem (recomputed on every read, never trusted).
@@ -478,7 +478,7 @@ class Context:
                     _VERIFIED[keys[i]] = self.verified[keys[i]] = content_digest(path.read_bytes())
                     records[i] = record
                     bar.update()
-        return [self.labelled(task.labels, rec) for task, rec in zip(tasks, records)]
+        return [self.labelled(task.labels, cast(dict, rec)) for task, rec in zip(tasks, records)]  # all filled now
 
     def labelled(self, labels: Mapping, record: Mapping) -> dict:
         """A study record: study name, labels and profile, then the optimisation record."""

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 from ..indices import evaluate
 from ..model import iwm_model
@@ -182,7 +183,7 @@ def run_passive_bound(ctx: Context, dependency: Dependency) -> list[dict]:
         layout = bound_layout_record(sources[study], objective, slots)
         lay = {slot: BIQUADRATIC for slot in slots}
         problem = ctx.problem(objective, lay)
-        labels = {"case": case_label(lay), "group": GROUP_BOUND, "stage": STAGE_FULL, "problem": name}
+        labels: dict[str, Any] = {"case": case_label(lay), "group": GROUP_BOUND, "stage": STAGE_FULL, "problem": name}
         labels["locations"] = list(slots)
         seeded = bound_layout_records(sources[study], objective, slots, BOUND_STARTS) + [default_record()]
         for search, starts in zip(BOUND_SEARCHES, (seeded, [default_record()])):
@@ -194,8 +195,8 @@ def run_passive_bound(ctx: Context, dependency: Dependency) -> list[dict]:
     for i, (name, layout) in enumerate(zip(BOUND_PROBLEMS, layouts)):
         pair = records[2 * i : 2 * i + 2]
         chosen = min(pair, key=_search_value)
-        searches = {rec["search"]: _search_value(rec) for rec in pair}
-        searches = {k: (v if math.isfinite(v) else None) for k, v in searches.items()}
+        values = {rec["search"]: _search_value(rec) for rec in pair}
+        searches = {k: (v if math.isfinite(v) else None) for k, v in values.items()}
         out.append({**_bound_result(ctx, name, chosen, layout), "searches": searches})
     return out
 

@@ -113,7 +113,7 @@ def _dampers(slots: Sequence[str]) -> dict:
     return {**record, "variables": [f"{slot}.c" for slot in slots]}
 
 
-def _candidates(sources: Mapping[str, list[dict]], headline: str) -> list[dict]:
+def _candidates(sources: Mapping[str, list[dict]], headline: str) -> list[Mapping]:
     """The layout combinations re-optimised for a headline: the best of its study, then plain dampers."""
     objective, study, slots = HEADLINES[headline]
     records = sources[study]
@@ -133,7 +133,7 @@ def _candidates(sources: Mapping[str, list[dict]], headline: str) -> list[dict]:
     return found + [_dampers(slots)]
 
 
-def _capped(problem_of: Callable, ctx: Context, headline: str, candidates: list[dict]) -> list:
+def _capped(problem_of: Callable, ctx: Context, headline: str, candidates: list[Mapping]) -> list:
     objective, _, slots = HEADLINES[headline]
     tasks = []
     for rank, source in enumerate(candidates, start=1):
@@ -252,7 +252,7 @@ def run_practical(ctx: Context, dependency: Callable[[str], list[dict]]) -> list
     return out + ctx.run(nonideal_tasks, "non-ideal inerters")
 
 
-def headline_optimum(sources: Mapping[str, list[dict]], headline: str) -> dict:
+def headline_optimum(sources: Mapping[str, list[dict]], headline: str) -> Mapping:
     """The uncapped headline optimum of its own study (the book's headline number).
 
     Parameters
@@ -277,7 +277,7 @@ def headline_optimum(sources: Mapping[str, list[dict]], headline: str) -> dict:
     return best(records, objective=objective)
 
 
-def best_capped(records: Sequence[Mapping], headline: str) -> dict[float, dict]:
+def best_capped(records: Sequence[Mapping], headline: str) -> dict[float, Mapping]:
     """The best feasible design of a headline under each cap [kg].
 
     Every capped record's design respects its own cap, so it respects every
@@ -299,7 +299,7 @@ def best_capped(records: Sequence[Mapping], headline: str) -> dict[float, dict]:
     """
     objective = HEADLINES[headline][0]
     mine = [r for r in records if r.get("kind") == "capped" and r["headline"] == headline and r["feasible"]]
-    out: dict[float, dict] = {}
+    out: dict[float, Mapping] = {}
     for cap in sorted({r["b_max"] for r in mine}):
         allowed = [r for r in mine if r["b_max"] <= cap]
         out[cap] = min(allowed, key=lambda r: r[objective])
@@ -312,7 +312,7 @@ def _has_inerter(record: Mapping) -> bool:
     )
 
 
-def best_nonideal(records: Sequence[Mapping], headline: str, parasitics: str) -> dict | None:
+def best_nonideal(records: Sequence[Mapping], headline: str, parasitics: str) -> Mapping | None:
     """The best feasible design of a headline with non-ideal inerters (case ``parasitics``), inertances <= the cap.
 
     Every design below is one of the headline's problem with those

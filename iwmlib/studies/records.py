@@ -132,7 +132,12 @@ def pareto_fronts(comfort: str = "J1") -> dict[str, tuple[str, str, str]]:
         raise ValueError(f"comfort must be one of {', '.join(COMFORT_INDICES)}, got {comfort!r}")
     swap = {"J1": comfort}
     return {
-        name.replace("J1", comfort): tuple(swap.get(i, i) for i in indices) for name, indices in PARETO_FRONTS.items()
+        name.replace("J1", comfort): (
+            swap.get(indices[0], indices[0]),
+            swap.get(indices[1], indices[1]),
+            swap.get(indices[2], indices[2]),
+        )
+        for name, indices in PARETO_FRONTS.items()
     }
 
 
@@ -170,7 +175,7 @@ def front_indices(front: str) -> tuple[str, str, str]:
 def record_fronts(records: Iterable[Mapping]) -> dict[str, tuple[str, str, str]]:
     """The fronts present in ``records`` (in the order of :func:`pareto_fronts`), with their indices."""
     present = {r.get("front") for r in records}
-    found = {}
+    found: dict[str, tuple[str, str, str]] = {}
     for position in range(len(PARETO_FRONTS)):
         for comfort in COMFORT_INDICES:
             front, indices = list(pareto_fronts(comfort).items())[position]
@@ -493,7 +498,7 @@ def best_pair(records: Iterable[Mapping]) -> dict:
 
 def best_by_pair(
     records: Iterable[Mapping], group: str | None = None, index: str = "Jm"
-) -> dict[tuple[str, str], dict]:
+) -> dict[tuple[str, str], Mapping]:
     """Feasible record of each (G, Y) layout pair with the lowest ``index`` (Jm by default).
 
     Parameters
@@ -511,7 +516,7 @@ def best_by_pair(
     dict of (str, str) to dict
         (stator bush layout, rotor bush layout) -> record.
     """
-    found: dict[tuple[str, str], dict] = {}
+    found: dict[tuple[str, str], Mapping] = {}
     for rec in records:
         if rec["feasible"] and (group is None or rec.get("group") == group):
             pair = (rec["stator_bush"]["layout"], rec["rotor_bush"]["layout"])
@@ -520,7 +525,7 @@ def best_by_pair(
     return found
 
 
-def relaxation_curve(records: Iterable[Mapping], objective: str) -> list[dict]:
+def relaxation_curve(records: Iterable[Mapping], objective: str) -> list[Mapping]:
     """Records of the relaxation study minimising ``objective``, by rising Jm limit (removed last).
 
     Parameters
@@ -666,7 +671,7 @@ def knee(points: Sequence[Sequence[float]]) -> int:
     return int(np.argmin(scaled.sum(axis=1)))
 
 
-def pareto_front(records: Iterable[Mapping], front: str, design_set: str) -> list[dict]:
+def pareto_front(records: Iterable[Mapping], front: str, design_set: str) -> list[Mapping]:
     """The distinct nondominated designs of one front of the ``pareto`` study, by rising minimised index.
 
     A front point that adopted a neighbour's design (``adopted``) has the
@@ -689,7 +694,7 @@ def pareto_front(records: Iterable[Mapping], front: str, design_set: str) -> lis
     """
     mine = [r for r in records if r.get("front") == front and r.get("design_set") == design_set and r["nondominated"]]
     x, y, _ = front_indices(front)
-    distinct: dict[tuple[float, float], dict] = {}
+    distinct: dict[tuple[float, float], Mapping] = {}
     for rec in mine:
         point = (rec[x], rec[y])
         if point not in distinct or (rec["knee"] and not distinct[point]["knee"]):

@@ -167,10 +167,10 @@ def _robustness_vehicles(ctx: Context) -> list[tuple[VehicleDraw, str, bool]]:
     kept = ctx.cache.get(key)
     if isinstance(kept, list) and kept and all(isinstance(i, int) and i > n for i in kept):
         draws = stream(max(kept))
-        found = [draws[i - 1] for i in kept]
+        found: list[VehicleDraw] = [draws[i - 1] for i in kept]
         if len(found) == min(opts["consistent"], len(kept)) and all(_eq7_consistent(d.params, ctx.road) for d in found):
             return out + [(d, "eq7", True) for d in found]
-    found: list[VehicleDraw] = []
+    found = []
     tried = 0
     while len(found) < opts["consistent"] and tried < opts["candidates"]:
         chunk = min(_EQ7_CHUNK, opts["candidates"] - tried)
@@ -333,8 +333,8 @@ def run_robustness(ctx: Context, dependency: Dependency) -> list[dict]:
         for i in ranked[: settings.refine_pairs]:
             screened = first[i]
             lay = screened.problem.layouts
-            source = pair_sources.get((lay["stator_bush"], lay["rotor_bush"]))
-            points = [start_point(screened.problem, [records[i]]), start_point(screened.problem, [source])]
+            pair_source = pair_sources.get((lay["stator_bush"], lay["rotor_bush"]))
+            points = [start_point(screened.problem, [records[i]]), start_point(screened.problem, [pair_source])]
             labels = {**screened.labels, "stage": STAGE_REFINE}
             refine.append(ctx.task(labels, screened.problem, settings.pair_refine, points))
     return records + ctx.run(refine, f"{len(vehicles)} vehicles: refine the best pairs and the smallest gains")

@@ -1,7 +1,7 @@
 """Study result files, keyed by everything that determines them.
 
 A study run is stored as ``<results_dir>/<study>/<key>.json``, where the key
-is a hash of the run's inputs (:func:`run_inputs`: study, profile, vehicle,
+is a hash of the run's inputs (:func:`~iwmlib.studies.engine.run_inputs`: study, profile, vehicle,
 road, optimiser method, seed, layouts and the optimiser's fixed settings).
 Runs with other inputs therefore sit side by side and never replace each
 other, and a reader asks for exactly the run it wants. Each file holds a

@@ -7,7 +7,6 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-
 from ...quantities import INDICES
 
 __all__ = ["plot_pareto_fronts"]
@@ -56,18 +55,31 @@ def plot_pareto_fronts(
             mine = [rec for rec in records if rec.get("front") == front and rec.get("design_set") == design_set]
             top = sorted((rec for rec in mine if rec["nondominated"]), key=lambda rec: rec[x])
             rest = [rec for rec in mine if not rec["nondominated"] and rec["feasible"]]
-            ax.plot([qx.display(q[x]) for q in rest], [qy.display(q[y]) for q in rest], ".", color="0.7",
-                    label="dominated")
-            ax.plot([qx.display(q[x]) for q in top], [qy.display(q[y]) for q in top], "o-", ms=3.5, lw=1.2,
-                    label=f"front ({len(top)} designs)")
+            ax.plot(
+                [qx.display(q[x]) for q in rest], [qy.display(q[y]) for q in rest], ".", color="0.7", label="dominated"
+            )
+            ax.plot(
+                [qx.display(q[x]) for q in top],
+                [qy.display(q[y]) for q in top],
+                "o-",
+                ms=3.5,
+                lw=1.2,
+                label=f"front ({len(top)} designs)",
+            )
             for q in top:
                 if q["knee"]:
                     ax.plot(qx.display(q[x]), qy.display(q[y]), "*", ms=14, color="tab:red", label="knee")
             if design_set == "strut":
                 curve = [q for q in relaxation if q.get("objective") == x and "Jm" == y]
                 if curve:
-                    ax.plot([qx.display(q[x]) for q in curve], [qy.display(q[y]) for q in curve], "x", color="k",
-                            ms=6, label="paper's relaxation (Fig. 5)")
+                    ax.plot(
+                        [qx.display(q[x]) for q in curve],
+                        [qy.display(q[y]) for q in curve],
+                        "x",
+                        color="k",
+                        ms=6,
+                        label="paper's relaxation (Fig. 5)",
+                    )
             for (label, rec), marker in zip(optima.get(design_set, ()), markers):
                 ax.plot(qx.display(rec[x]), qy.display(rec[y]), marker, mfc="none", ms=9, mew=1.5, label=label)
             if mine:

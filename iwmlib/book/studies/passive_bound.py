@@ -43,7 +43,9 @@ def plot_bound_admittances(records: Sequence[Mapping], f_hz=None, ncols: int = 3
     for ax, (rec, slot) in zip(axes.flat, panels):
         layout = rec["best_layout_design"][slot]
         ax.axvspan(f_hz[0], 25.0, color="0.93", zorder=0)
-        ax.loglog(f_hz, np.abs(_absorber_admittance(layout, s)), "--", color="C0", label=f"best layout: {layout['layout']}")
+        ax.loglog(
+            f_hz, np.abs(_absorber_admittance(layout, s)), "--", color="C0", label=f"best layout: {layout['layout']}"
+        )
         ax.loglog(f_hz, np.abs(_absorber_admittance(rec[slot], s)), "-", color="C3", label="PR biquadratic bound")
         ax.set_title(f"{rec['problem']}: {SLOT_SYMBOLS[slot]}", fontsize=10)
         ax.set_xlabel("frequency [Hz]")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import cast
 
 import numpy as np
 
@@ -10,7 +11,7 @@ from ...indices import evaluate
 from ...model import Design, LumpedModel
 from ...optimise.space import design_from_record
 from ...quantities import INDICES, SLOT_SYMBOLS, SLOTS
-from ...road import Road, RoadProfile, bump_profile, step_profile
+from ...road import Road, bump_profile, step_profile
 from ...studies.practical import CAPS, HEADLINES, best_capped, best_nonideal
 from ..tables import Table, design_text, fmt, percent
 
@@ -49,7 +50,8 @@ def ride_table(optima: Mapping[str, Mapping], model: LumpedModel, road: Road, ca
         (HEADLINE_LABELS[h], design_from_record(rec)) for h, rec in optima.items()
     ]:
         ind = evaluate(design, model, road)
-        rows.append([label, fmt(ind.J1), fmt(ind.J1_Wk), fmt(INDICES["J2"].display(ind.J2))])
+        j2 = cast(float, ind.J2)  # evaluate computes the ride indices
+        rows.append([label, fmt(ind.J1), fmt(ind.J1_Wk), fmt(INDICES["J2"].display(j2))])
     return Table(["design", "$J_1$ [m/s²]", "$J_{1,W_k}$ [m/s²]", "$J_2$ [mm]"], rows, caption, "", "lrrr")
 
 
@@ -60,7 +62,10 @@ def road_events(bump_height: float, bump_length: float, step_height: float, spee
     and a step of ``step_height`` [m], at ``speed`` [m/s].
     """
     return {
-        "bump": (f"half-sine bump {100 * bump_height:g} cm × {bump_length:g} m", bump_profile(bump_height, bump_length, speed)),
+        "bump": (
+            f"half-sine bump {100 * bump_height:g} cm × {bump_length:g} m",
+            bump_profile(bump_height, bump_length, speed),
+        ),
         "step": (f"step of {100 * step_height:+g} cm", step_profile(step_height, speed)),
     }
 
@@ -133,9 +138,11 @@ def inertance_table(optima: Mapping[str, Mapping], upper: float, caption: str = 
 
 def cap_table(records: Sequence[Mapping], optima: Mapping[str, Mapping], caption: str = "", note: str = "") -> Table:
     """Per headline: the uncapped optimum's change, then the best change under each cap (J2 held)."""
-    header = ["headline", "no cap (J2 free)"] + [f"b ≤ {cap:g} kg" for cap in CAPS[:-1]] + [
-        f"b ≤ {CAPS[-1]:g} kg (the search's bound)"
-    ]
+    header = (
+        ["headline", "no cap (J2 free)"]
+        + [f"b ≤ {cap:g} kg" for cap in CAPS[:-1]]
+        + [f"b ≤ {CAPS[-1]:g} kg (the search's bound)"]
+    )
     rows = []
     for headline in HEADLINES:
         objective = HEADLINES[headline][0]
@@ -256,8 +263,14 @@ def transient_table(peaks: Mapping, designs: Mapping, events: Mapping, caption: 
     return Table(header, rows, caption, note, "llrrrr")
 
 
-def plot_transients(responses: Mapping, designs: Mapping, events: Mapping, shown: Sequence[str], window: float = 1.2,
-                    figsize=(11.5, 8.0)):
+def plot_transients(
+    responses: Mapping,
+    designs: Mapping,
+    events: Mapping,
+    shown: Sequence[str],
+    window: float = 1.2,
+    figsize=(11.5, 8.0),
+):
     """Time histories of each event (columns) for the designs ``shown`` (keys): acceleration, tyre load, gap,
     strut deflection (rows)."""
     import matplotlib.pyplot as plt

@@ -43,7 +43,7 @@ def plot_sensitivity(record: Mapping, ax=None, *, unit_scale: float = 1.0, unit:
     grid = np.asarray(record["grid"], dtype=float) * unit_scale
     rows = 100 * (np.asarray(record["row_factors"]) - 1)
     cols = 100 * (np.asarray(record["column_factors"]) - 1)
-    labels = [f"{ELEMENT_NAMES.get(_axis_element(record, i), '-')} change [%]" for i in (0, 1)]
+    labels = [f"{ELEMENT_NAMES.get(_axis_element(record, i) or '', '-')} change [%]" for i in (0, 1)]
     sym = f"$J_{record['index'][1:]}$"
     if grid.shape[0] > 1 and grid.shape[1] > 1:
         cs = ax.contourf(cols, rows, grid, levels=14, cmap="viridis")
@@ -85,9 +85,12 @@ def sensitivity_panels(records: Mapping[str, Mapping], cases: Sequence[str], let
         rec = records[case]
         quantity = INDICES[rec["index"]]
         slot = rec["slot"]
-        varied = " and ".join(
-            ELEMENT_NAMES[element] for element, factors in rec["element_factors"].items() if len(factors) > 1
-        ) or "nothing varied"
+        varied = (
+            " and ".join(
+                ELEMENT_NAMES[element] for element, factors in rec["element_factors"].items() if len(factors) > 1
+            )
+            or "nothing varied"
+        )
         title = f"({letter}) ${quantity.tex}$: {varied} of ${SLOT_SYMBOLS[slot]}$ ({rec[slot]['layout']})"
         plot_sensitivity(rec, ax, unit_scale=quantity.scale, unit=quantity.display_unit, title=title)
     fig.tight_layout()
