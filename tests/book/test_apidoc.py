@@ -10,5 +10,7 @@ def test_existing_objects():
 
 
 def test_a_short_reference_means_the_documented_name():
-    assert documented_name("Problem", {"iwmlib.optimise.Problem"}, module="iwmlib.optimise") == "iwmlib.optimise.Problem"
+    assert (
+        documented_name("Problem", {"iwmlib.optimise.Problem"}, module="iwmlib.optimise") == "iwmlib.optimise.Problem"
+    )
     assert documented_name("Nothing", {"iwmlib.optimise.Problem"}, module="iwmlib.optimise") is None

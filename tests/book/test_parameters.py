@@ -4,7 +4,9 @@ import pytest
 
 from iwmlib.book.parameters import declared_parameters, parse_parameter, validate_parameters
 
-NOTEBOOK = {"cells": [{"cell_type": "code", "metadata": {"tags": ["parameters"]}, "source": "profile = 'full'\nseed = 0\n"}]}
+NOTEBOOK = {
+    "cells": [{"cell_type": "code", "metadata": {"tags": ["parameters"]}, "source": "profile = 'full'\nseed = 0\n"}]
+}
 
 
 def test_declared_parameters_are_the_tagged_cells_names():
