@@ -15,6 +15,7 @@ from ..indices import evaluate
 from ..model import iwm_model
 from ..networks import BIQUADRATIC, biquadratic_absorber, layout_biquadratic
 from ..optimise import BIQUADRATIC_VARIABLES, biquadratic_at_bounds, design_from_record
+from ..quantities import percent_change
 from ..synthesis import nearest_layout, realise
 from .common import Dependency, Study
 from .engine import Context, default_record, start_point
@@ -51,7 +52,7 @@ def _rescored(record: Mapping, design, indices: Mapping[str, float]) -> dict:
         "slacks": slacks,
         "active_constraints": [i for i, s in slacks.items() if s <= 1e-4 * limits[i]],
         "feasible": all(s >= 0.0 for s in slacks.values()),
-        "improvement": {i: 100.0 * (indices[i] / default[i] - 1.0) for i in ("J1", "J3", "Jm", "Jm_H2")},
+        "improvement": {i: percent_change(indices[i], default[i]) for i in ("J1", "J3", "Jm", "Jm_H2")},
         "fallback": None,
     }
 
@@ -94,7 +95,7 @@ def _bound_result(ctx: Context, name: str, record: dict, layout: Mapping) -> dic
         "best_layout_case": layout["case"],
         "best_layout_key": layout.get("key"),
         "best_layout_design": {slot: dict(layout[slot]) for slot in slots},
-        "gap_percent": 100.0 * (bound / layout[objective] - 1.0),
+        "gap_percent": percent_change(bound, layout[objective]),
         "layout_check_rel_diff": check,
         **realised,
     }
@@ -229,7 +230,7 @@ def summarise_passive_bound(records: Sequence[Mapping]) -> list[dict]:
                 "index": objective,
                 "value": rec["best_layout"],
                 "default": default,
-                "change_percent": 100.0 * (rec["best_layout"] / default - 1.0),
+                "change_percent": percent_change(rec["best_layout"], default),
                 "paper_percent": None,
                 "active": "-",
             }

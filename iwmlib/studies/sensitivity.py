@@ -16,7 +16,7 @@ from ..model import iwm_model
 from ..optimise import design_from_record
 from ..paper import PAPER_RESULTS
 from ..parameters import VehicleParameters
-from ..quantities import ELEMENT_NAMES
+from ..quantities import ELEMENT_NAMES, percent_change
 from .common import Dependency, Study
 from .engine import Context
 from .profiles import Profile
@@ -144,9 +144,9 @@ def _sensitivity_case(ctx: Context, case: str, record: dict, slot: str, index: s
         "default": default,
         "worst": worst,
         "worst_factors": {element: varied[element][where[i]] for i, element in enumerate(axes) if element},
-        "worst_change_percent": 100.0 * (worst / optimum - 1.0),
-        "improvement_vs_default_percent": 100.0 * (worst / default - 1.0),
-        "optimum_improvement_percent": 100.0 * (optimum / default - 1.0),
+        "worst_change_percent": percent_change(worst, optimum),
+        "improvement_vs_default_percent": percent_change(worst, default),
+        "optimum_improvement_percent": percent_change(optimum, default),
         "limits": record["limits"],
         "worst_constraint_ratio": {
             name: float(np.max(np.array(grids[name])) / limit)
