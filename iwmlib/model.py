@@ -23,10 +23,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import TypedDict
 
 import numpy as np
 
-from .networks import Absorber, absorber, parse_absorber_spec
+from .networks import Absorber, AbsorberRecord, absorber, parse_absorber_spec
 from .parameters import VehicleParameters
 from .quantities import SLOTS
 
@@ -34,6 +35,7 @@ __all__ = [
     "Link",
     "LumpedModel",
     "Design",
+    "DesignRecord",
     "iwm_model",
     "three_mass_model",
     "quarter_car_model",
@@ -301,6 +303,14 @@ def _default(slot: str) -> Absorber:
     return absorber("I-1", c=5000.0 if slot == "strut" else 1000.0)
 
 
+class DesignRecord(TypedDict):
+    """JSON form of a design (:meth:`Design.as_record`): the absorber of each location."""
+
+    strut: AbsorberRecord
+    stator_bush: AbsorberRecord
+    rotor_bush: AbsorberRecord
+
+
 @dataclass(frozen=True)
 class Design:
     """One absorber per location: strut H(s), stator bush G(s), rotor bush Y(s).
@@ -354,6 +364,10 @@ class Design:
         current.update(absorbers)
         return Design(**current)
 
-    def as_record(self) -> dict:
-        """JSON-ready ``{slot: {"layout": ..., symbol: value}}``."""
-        return {slot: getattr(self, slot).as_record() for slot in SLOTS}
+    def as_record(self) -> DesignRecord:
+        """JSON-ready ``{slot: {"layout": ..., symbol: value}}`` (:class:`DesignRecord`)."""
+        return {
+            "strut": self.strut.as_record(),
+            "stator_bush": self.stator_bush.as_record(),
+            "rotor_bush": self.rotor_bush.as_record(),
+        }

@@ -37,7 +37,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import TYPE_CHECKING, cast
+from typing import TYPE_CHECKING, NotRequired, TypedDict, cast
 
 import numpy as np
 
@@ -48,6 +48,7 @@ if TYPE_CHECKING:  # pragma: no cover - for type checkers
     from numpy.typing import ArrayLike
 
 __all__ = [
+    "AbsorberRecord",
     "Spring",
     "Damper",
     "Inerter",
@@ -526,6 +527,24 @@ def static_stiffness(tree: Network, values: Mapping[str, object]) -> np.ndarray:
 # absorbers: a layout with values
 
 
+class AbsorberRecord(TypedDict):
+    """JSON form of an absorber (:meth:`Absorber.as_record`): its ``layout`` and its values.
+
+    A layout's record holds its element values; a biquadratic admittance's
+    (``layout`` ``"biquadratic"``) its coefficients ``num`` = [a2, a1, a0]
+    and ``den`` = [d2, d1, d0].
+    """
+
+    layout: str
+    k: NotRequired[float]  # stiffness [N/m]
+    c: NotRequired[float]  # damping [N s/m]
+    b: NotRequired[float]  # inertance [kg]
+    kp: NotRequired[float]  # parasitic stiffness in series with the inerter [N/m]
+    cp: NotRequired[float]  # parasitic damping in parallel with the inerter [N s/m]
+    num: NotRequired[list[float]]  # a2 [kg], a1 [N s/m], a0 [N/m]
+    den: NotRequired[list[float]]  # d2 [s^2], d1 [s], d0 [1]
+
+
 @dataclass(frozen=True)
 class Absorber:
     """A network with element values: one absorber of a design.
@@ -586,8 +605,8 @@ class Absorber:
         body = ",".join(f"{sym}={float(v):.6g}" for sym, v in self.values.items())
         return f"{self.name}:{body}"
 
-    def as_record(self) -> dict:
-        """JSON-ready ``{"layout": name, symbol: value, ...}`` (scalar values).
+    def as_record(self) -> AbsorberRecord:
+        """JSON-ready ``{"layout": name, symbol: value, ...}`` (scalar values; :class:`AbsorberRecord`).
 
         A biquadratic admittance is ``{"layout": "biquadratic", "num": [a2,
         a1, a0], "den": [d2, d1, d0]}``.
@@ -595,7 +614,7 @@ class Absorber:
         if isinstance(self.tree, Biquadratic):
             coefficients = [float(self.values[sym]) for sym in BIQUADRATIC_SYMBOLS]
             return {"layout": BIQUADRATIC, "num": coefficients[:3], "den": coefficients[3:]}
-        return {"layout": self.name, **{sym: float(v) for sym, v in self.values.items()}}
+        return cast(AbsorberRecord, {"layout": self.name, **{sym: float(v) for sym, v in self.values.items()}})
 
 
 def _validated_values(name: str, tree: Network, values: Mapping[str, object]) -> dict:

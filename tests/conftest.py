@@ -39,6 +39,7 @@ SHARED_SESSION_GROUPS = {
         "test_passive_bound",
         "test_practical",
         "test_relaxation",
+        "test_schema",
         "test_sensitivity",
         "test_strut",
         "test_studies",

@@ -9,7 +9,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "iwmlib"
 
 #: Layers, lowest first. A module may import modules of its own layer or lower ones only.
 LAYERS: list[set[str]] = [
-    {"_validation", "quantities", "polynomials", "cache", "paper", "weighting", "devices"},
+    {"_validation", "quantities", "polynomials", "cache", "paper", "weighting", "devices", "typecheck"},
     {"parameters", "road", "networks", "synthesis"},
     {"model"},
     {"realisation"},

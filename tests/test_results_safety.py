@@ -224,11 +224,13 @@ def test_a_cached_default_fallback_is_accepted(strut_run):
     """A record that reports the default design (no candidate held the constraints) is a valid cache entry."""
     from iwmlib import Design, evaluate
     from iwmlib.studies.engine import _default_indices, cache_problem
+    from iwmlib.studies.schema import SolvedRecord
 
     results, records = strut_run
     record = next(r for r in records if r["case"] == "H=III-3")
     task = _task_of(record)
-    fallback = {**record, **Design().as_record(), **evaluate(Design()).as_dict(), "fallback": "default"}
+    cached = {k: v for k, v in record.items() if k in SolvedRecord.__annotations__}  # as the cache holds it: no labels
+    fallback = {**cached, **Design().as_record(), **evaluate(Design()).as_dict(), "fallback": "default"}
     assert cache_problem(fallback, task, record["key"], _default_indices(task.problem)) is None
     moved = {**fallback, "strut": {"layout": "I-1", "c": 4000.0}}
     assert "default design" in cache_problem(moved, task, record["key"], _default_indices(task.problem))

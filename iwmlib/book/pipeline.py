@@ -327,6 +327,7 @@ def compute_studies(
 def _compute_study(name: str, run, options: Mapping, log) -> bool:
     """One study of :func:`compute_studies`; False if it failed (logged)."""
     from ..studies import merge_warnings
+    from ..studies.schema import WarningRecord
 
     started = time.perf_counter()
     try:
@@ -334,7 +335,7 @@ def _compute_study(name: str, run, options: Mapping, log) -> bool:
     except (ValueError, OSError, RuntimeError, ArithmeticError) as exc:
         log(f"[iwm reproduce] study {name}: not computed beforehand ({type(exc).__name__}: {exc}); left to its chapter")
         return False
-    noted: list[dict] = []
+    noted: list[WarningRecord] = []
     for record in records:
         merge_warnings(noted, record.get("warnings") or ())
     extra = f"; {sum(e['count'] for e in noted)} warnings, explained on its pages" if noted else ""

@@ -20,7 +20,7 @@ import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -181,7 +181,7 @@ class Run:
         records = studies.run_study(name, **options)
         self._note_result_file(name, options)
         for record in records:  # what the optimisations warned about, in words on the page (numerical_note)
-            merge_warnings(self.notes, record.get("warnings") or ())
+            merge_warnings(self.notes, cast("Mapping[str, Any]", record).get("warnings") or ())
         return records
 
     def capture_warnings(self, message, category, filename, lineno, file=None, line=None) -> None:

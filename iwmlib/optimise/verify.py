@@ -25,6 +25,7 @@ from ..networks import absorber
 from ..quantities import RIDE_INDICES, percent_change
 from .methods import _METHODS, SCHEMA_VERSION
 from .problem import _PAPER_INDICES, DEFAULT_BUDGETS, INDEX_NAMES, Budget, Problem, _check_method
+from .record import DerivedFields, OptimisationRecord
 from .search import _Search, _thread_pools
 from .space import _check_start_points
 
@@ -56,8 +57,9 @@ class OptimisationResult:
 
     Attributes
     ----------
-    record : dict
-        JSON-ready summary: the problem (objective, relaxation, one entry
+    record : OptimisationRecord
+        JSON-ready summary (of type
+        :class:`~iwmlib.optimise.record.OptimisationRecord`): the problem (objective, relaxation, one entry
         per location ``{"layout": ..., symbol: value}``), the indices
         ``J1`` [m/s^2], ``J3`` [N], ``Jm`` and ``Jm_H2`` [m] of the
         independently re-evaluated design, ``default``, ``limits``,
@@ -72,7 +74,7 @@ class OptimisationResult:
         The reported design.
     """
 
-    record: dict
+    record: OptimisationRecord
     design: Design
 
 
@@ -154,7 +156,9 @@ def _choose(problem: Problem, search: _Search):
     return design, indices, disagreement, "default", found
 
 
-def derived_fields(values: Mapping[str, float], default: Mapping[str, float], limits: Mapping[str, float]) -> dict:
+def derived_fields(
+    values: Mapping[str, float], default: Mapping[str, float], limits: Mapping[str, float]
+) -> DerivedFields:
     """The fields of a record that follow from its indices ``values`` [SI], the default's and the limits.
 
     ``limits`` (every paper index, None where unconstrained, and Jm_H2 if
@@ -175,9 +179,10 @@ def derived_fields(values: Mapping[str, float], default: Mapping[str, float], li
 
     Returns
     -------
-    dict
+    DerivedFields
         ``{"limits", "slacks", "active_constraints", "feasible",
-        "improvement"}`` as described above.
+        "improvement"}`` as described above
+        (:class:`~iwmlib.optimise.record.DerivedFields`).
 
     Examples
     --------
@@ -200,14 +205,32 @@ def derived_fields(values: Mapping[str, float], default: Mapping[str, float], li
     }
 
 
-def _record(problem: Problem, design: Design, indices: Indices, search: _Search) -> dict:
+def _record(
+    problem: Problem,
+    design: Design,
+    indices: Indices,
+    search: _Search,
+    choice: tuple[str | None, float | None, float],
+    run: tuple[str, Budget, int, int, int, float],
+) -> OptimisationRecord:
+    """The record of an optimisation: its problem, reported design and indices, choice and run."""
+    fallback, found, disagreement = choice
+    method, budget, seed, start_points, global_evaluations, wall_time_s = run
     values = indices.as_dict()
     derived = derived_fields(values, search.default, search.limits)
+    absorbers = design.as_record()
     return {
         "objective": problem.objective,
         "relaxation": problem.relaxation,
-        **design.as_record(),
-        **{i: values[i] for i in INDEX_NAMES},
+        "strut": absorbers["strut"],
+        "stator_bush": absorbers["stator_bush"],
+        "rotor_bush": absorbers["rotor_bush"],
+        "J1": values["J1"],
+        "J3": values["J3"],
+        "Jm": values["Jm"],
+        "Jm_H2": values["Jm_H2"],
+        "J1_Wk": values["J1_Wk"],
+        "J2": values["J2"],
         "default": dict(search.default),
         "limits": derived["limits"],
         "slacks": derived["slacks"],
@@ -215,6 +238,21 @@ def _record(problem: Problem, design: Design, indices: Indices, search: _Search)
         "feasible": derived["feasible"],
         "improvement": derived["improvement"],
         "variables": list(problem.variables),
+        "fallback": fallback,
+        "search_best": found,
+        "crosscheck_rel_diff": disagreement,
+        "crosscheck_ok": bool(disagreement <= CROSSCHECK_RTOL),
+        "method": method,
+        "budget": budget.as_dict(),
+        "seed": seed,
+        "start_points": start_points,
+        "evaluations": search.evaluations,
+        "global_evaluations": global_evaluations,
+        "wall_time_s": wall_time_s,
+        "params": problem.params.as_dict(),
+        "road": {"speed": problem.road.speed, "kappa": problem.road.kappa},
+        "bounds": problem.bounds.as_dict(),
+        "schema": SCHEMA_VERSION,
     }
 
 
@@ -268,24 +306,8 @@ def optimise(
         search = _Search(problem)
         global_evaluations = _METHODS[method](search, budget, int(seed), start_points)
         design, indices, disagreement, fallback, found = _choose(problem, search)
-    record = _record(problem, design, indices, search)
-    record.update(
-        fallback=fallback,
-        search_best=found,
-        crosscheck_rel_diff=disagreement,
-        crosscheck_ok=bool(disagreement <= CROSSCHECK_RTOL),
-        method=method,
-        budget=budget.as_dict(),
-        seed=int(seed),
-        start_points=len(start_points),
-        evaluations=search.evaluations,
-        global_evaluations=global_evaluations,
-        wall_time_s=time.perf_counter() - started,
-        params=problem.params.as_dict(),
-        road={"speed": problem.road.speed, "kappa": problem.road.kappa},
-        bounds=problem.bounds.as_dict(),
-        schema=SCHEMA_VERSION,
-    )
+    run = (method, budget, int(seed), len(start_points), global_evaluations, time.perf_counter() - started)
+    record = _record(problem, design, indices, search, (fallback, found, disagreement), run)
     if not record["crosscheck_ok"]:
         warnings.warn(
             f"polynomial and state-space evaluations of the optimum disagree by {disagreement:.2g} (relative)",

@@ -44,8 +44,8 @@ members of their initial populations from earlier optima (recorded as
 ``start_points``): e.g. ``all`` starts from the ``strut`` optimum of its
 strut layout combined with the ``bushes`` optimum of its bush pair.
 
-Modules, lowest first: :mod:`~iwmlib.studies.records` (the record schema and
-the queries on it), :mod:`~iwmlib.studies.profiles` (budgets),
+Modules, lowest first: :mod:`~iwmlib.studies.schema` (the record types and
+their JSON form), :mod:`~iwmlib.studies.records` (the queries on them), :mod:`~iwmlib.studies.profiles` (budgets),
 :mod:`~iwmlib.studies.store` (result files keyed by their inputs),
 :mod:`~iwmlib.studies.engine` (tasks, cache, parallel runs),
 :mod:`~iwmlib.studies.summary` (summary rows), :mod:`~iwmlib.studies.common`

@@ -7,17 +7,18 @@ layout and the ``bushes`` optimum of its bush pair.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 
 from .common import Dependency, Study
 from .engine import Context, default_record, staged, start_point
 from .records import GROUP_ALL, best_by_pair, case_label, find_best
+from .schema import StudyRecord
 from .summary import summary_row
 
 __all__ = ["STUDY", "run_all", "summarise_all"]
 
 
-def run_all(ctx: Context, dependency: Dependency) -> list[dict]:
+def run_all(ctx: Context, dependency: Dependency) -> list[StudyRecord]:
     """The ``all`` study's records (see the module docstring).
 
     Parameters
@@ -52,7 +53,7 @@ def run_all(ctx: Context, dependency: Dependency) -> list[dict]:
     return staged(ctx, specs, ctx.profile.all_stages)
 
 
-def summarise_all(records: Sequence[Mapping]) -> list[dict]:
+def summarise_all(records: Sequence[StudyRecord]) -> list[dict]:
     """The best all-parameter design for J1 and for J3.
 
     Parameters

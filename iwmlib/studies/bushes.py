@@ -6,17 +6,18 @@ Damper bushes (G only, Y only, both), every layout for G alone and for Y alone, 
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 
 from .common import Dependency, Study, bush_records
 from .engine import Context
 from .records import BUSHES, best_damper, best_pair, best_single
+from .schema import StudyRecord
 from .summary import summary_row
 
 __all__ = ["STUDY", "run_bushes", "summarise_bushes"]
 
 
-def run_bushes(ctx: Context, dependency: Dependency) -> list[dict]:
+def run_bushes(ctx: Context, dependency: Dependency) -> list[StudyRecord]:
     """The ``bushes`` study's records (see the module docstring).
 
     Parameters
@@ -43,7 +44,7 @@ def _maybe(query, *args) -> dict | None:
         return None
 
 
-def summarise_bushes(records: Sequence[Mapping]) -> list[dict]:
+def summarise_bushes(records: Sequence[StudyRecord]) -> list[dict]:
     """Damper bushes (each, both), the best inerter bush alone at G and at Y, the best pair.
 
     Parameters

@@ -19,7 +19,7 @@ import os
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from .._validation import check_jobs, check_seed
 from ..networks import LAYOUTS
@@ -32,6 +32,7 @@ from .cluster import check_dask, dask_from_env
 from .common import PARETO_FREE, Study  # noqa: F401 (PARETO_FREE: imported from here by benchmarks)
 from .engine import Context, run_inputs
 from .profiles import PROFILE_SETTINGS, PROFILES, Profile
+from .schema import AnyRecord, StudyRecord
 from .store import read_run, run_key, run_path, write_run
 
 __all__ = [
@@ -232,12 +233,13 @@ class RunSpec:
         return cls(name, *inputs, dask=ctx.dask, n_jobs=ctx.n_jobs, progress=ctx.progress)
 
 
-def _run(spec: RunSpec) -> list[dict]:
+def _run(spec: RunSpec) -> Sequence[AnyRecord]:
     """Run (or resume, or read from the cache) the run ``spec``, its dependencies first, and store it."""
     ctx = spec.context()
     # a path that cannot be a directory fails here, not after the work
     ctx.results_dir.mkdir(parents=True, exist_ok=True)
-    records = CATALOGUE[spec.name].run(ctx, lambda name: _run(RunSpec.dependency(ctx, name)))
+    # every dependency is a study of optimisation records (StudyRecord and its extensions)
+    records = CATALOGUE[spec.name].run(ctx, lambda name: cast("list[StudyRecord]", _run(RunSpec.dependency(ctx, name))))
     ctx.record_ledger()
     ctx.report_recomputed()
     write_run(ctx.results_dir, spec.name, run_inputs(ctx), records)
@@ -258,7 +260,7 @@ def run_study(
     layouts: Sequence[str] | None = None,
     options: Mapping | None = None,
     dask=None,
-) -> list[dict]:
+) -> list[AnyRecord]:
     """Run (or resume, or read from the cache) one study.
 
     Parameters
@@ -274,8 +276,10 @@ def run_study(
     Returns
     -------
     list of dict
-        The study's records (:class:`~iwmlib.studies.records.StudyRecord`,
-        or :class:`~iwmlib.studies.records.SensitivityRecord` for
+        The study's records, of its record type
+        (:data:`~iwmlib.studies.schema.RECORD_TYPES`:
+        :class:`~iwmlib.studies.schema.StudyRecord` or an extension of it,
+        :class:`~iwmlib.studies.schema.SensitivityRecord` for
         ``sensitivity``).
 
     Raises
@@ -290,7 +294,7 @@ def run_study(
     inputs: dict[str, Any] = dict(
         params=params, road=road, method=method, seed=seed, results_dir=results_dir, layouts=layouts
     )
-    return _run(RunSpec(name, profile, **inputs, options=options, dask=dask, n_jobs=n_jobs, progress=progress))
+    return list(_run(RunSpec(name, profile, **inputs, options=options, dask=dask, n_jobs=n_jobs, progress=progress)))
 
 
 def load_study(
@@ -304,7 +308,7 @@ def load_study(
     results_dir: str | os.PathLike = "results",
     layouts: Sequence[str] | None = None,
     options: Mapping | None = None,
-) -> list[dict]:
+) -> list[AnyRecord]:
     """Records of the stored run of a study with exactly these inputs (see :func:`run_study`).
 
     Nothing is computed: the run must have been stored by :func:`run_study`.

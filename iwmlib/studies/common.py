@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from ..optimise import Problem
 from ..parameters import VehicleParameters
@@ -26,13 +27,14 @@ from .records import (
     case_label,
     pair_rank_group,
 )
+from .schema import AnyRecord, StudyRecord, index_value
 
 __all__ = ["Study", "Dependency", "PARETO_FREE", "bush_records", "all_parameter_records", "check_comfort"]
 
 
 #: ``dependency(name) -> records``: the records of another study with the same inputs (given to each
 #: study's run function by :func:`iwmlib.studies.catalogue.run_study`).
-Dependency = Callable[[str], list[dict]]
+Dependency = Callable[[str], list[StudyRecord]]
 
 
 @dataclass(frozen=True)
@@ -64,8 +66,8 @@ class Study:
     """
 
     name: str
-    run: Callable[[Context, Dependency], list[dict]]
-    summary: Callable[[Sequence[Mapping]], list[dict]]
+    run: Callable[[Context, Dependency], Sequence[AnyRecord]]
+    summary: Callable[[Any], list[dict]]
     description: str
     options: Callable[[Mapping, Profile, VehicleParameters | None], dict] | None = None
     beyond_paper: bool = False
@@ -76,7 +78,7 @@ class Study:
 PARETO_FREE = 1e6
 
 
-def bush_records(ctx: Context, problem_of: Callable[[Mapping[str, str]], Problem], what: str = "") -> list[dict]:
+def bush_records(ctx: Context, problem_of: Callable[[Mapping[str, str]], Problem], what: str = "") -> list[StudyRecord]:
     """Optimise the bushes (damper bushes, single inerter bushes, every pair), problem ``problem_of(layouts)``.
 
     Parameters
@@ -137,8 +139,8 @@ def bush_records(ctx: Context, problem_of: Callable[[Mapping[str, str]], Problem
 
 
 def all_parameter_records(
-    ctx: Context, bushes: Sequence[dict], problem_of: Callable[[Mapping[str, str]], Problem], what: str = ""
-) -> list[dict]:
+    ctx: Context, bushes: Sequence[StudyRecord], problem_of: Callable[[Mapping[str, str]], Problem], what: str = ""
+) -> list[StudyRecord]:
     """Every strut layout with each of the three best bush pairs of ``bushes`` (by their objective).
 
     Parameters
@@ -158,7 +160,9 @@ def all_parameter_records(
         One record per bush-pair rank and strut layout.
     """
     objective = problem_of({"strut": "I-1"}).objective
-    pairs = sorted(best_by_pair(bushes, GROUP_PAIR, objective).values(), key=lambda rec: rec[objective])[:3]
+    pairs = sorted(best_by_pair(bushes, GROUP_PAIR, objective).values(), key=lambda rec: index_value(rec, objective))[
+        :3
+    ]
     default = default_record()
     tasks = []
     for rank, pair in enumerate(pairs, start=1):

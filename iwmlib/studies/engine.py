@@ -26,16 +26,18 @@ from typing import Any, cast
 
 from ..cache import JsonCache, cache_key
 from ..indices import IllConditionedWarning, evaluate
-from ..model import Design, iwm_model
+from ..model import Design, DesignRecord, iwm_model
 from ..optimise.methods import SCHEMA_VERSION, algorithm_settings
 from ..optimise.problem import INDEX_NAMES, Budget, Problem, problem_limits
 from ..optimise.space import design_from_record, start_point_from_record
 from ..optimise.verify import CROSSCHECK_RTOL, crosscheck, derived_fields, optimise
 from ..parameters import VehicleParameters
 from ..road import Road
+from ..typecheck import type_problems
 from .cluster import dask_backend
 from .ledger import content_digest, record_verified, verified_digest
 from .profiles import PROFILE_SETTINGS, ROBUSTNESS_SETTINGS, Profile, Stage
+from .schema import SolvedRecord, StudyRecord, WarningRecord, index_value
 
 __all__ = [
     "Task",
@@ -115,11 +117,10 @@ class Task:
             }
         )
 
-    def solve(self) -> dict:
-        """Run the optimisation; the record (with its ``key``)."""
+    def solve(self) -> SolvedRecord:
+        """Run the optimisation; the record (with its ``key``, and no ``warnings`` yet: :func:`_solve` adds them)."""
         record = optimise(self.problem, self.method, self.budget, self.seed, start_points=self.start_points).record
-        record["key"] = self.key
-        return record
+        return {**record, "key": self.key, "warnings": []}
 
 
 def _ignore_interrupts() -> None:
@@ -134,7 +135,7 @@ def _ignore_interrupts() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
-def _solve(i: int, task: Task) -> tuple[int, dict]:
+def _solve(i: int, task: Task) -> tuple[int, SolvedRecord]:
     """Optimise task number ``i`` (runs in a worker); returns (i, record).
 
     Warnings are not printed (a worker's stderr would end up in a chapter of
@@ -148,7 +149,7 @@ def _solve(i: int, task: Task) -> tuple[int, dict]:
     return i, record
 
 
-def merge_warnings(merged: list[dict], caught: Iterable) -> list[dict]:
+def merge_warnings(merged: list[WarningRecord], caught: Iterable) -> list[WarningRecord]:
     """Warnings (``warnings.WarningMessage`` or their merged records) merged into ``merged``, by category.
 
     Each entry is ``{"category", "message" (the first one), "count", "bound"}``;
@@ -185,7 +186,7 @@ def one_line_warning(message, category, filename, lineno, line=None) -> str:
     return f"{category.__name__}: {message}\n"
 
 
-def _solve_on_cluster(i: int, task: Task) -> tuple[int, dict]:
+def _solve_on_cluster(i: int, task: Task) -> tuple[int, SolvedRecord]:
     """:func:`_solve` on a Dask worker: BLAS and OpenMP held to one thread for the worker's whole process.
 
     A worker runs several tasks in threads of one process; the thread-pool
@@ -211,7 +212,8 @@ def _close(a: Any, b: Any) -> bool:
 def cache_problem(record: Any, task: Task, key: str, default: Mapping[str, float]) -> str | None:
     """Why a cached ``record`` cannot stand for ``task`` (None if it can).
 
-    Checks the stored key and schema, the problem, method, budget and seed,
+    Checks that it conforms to its type (:class:`~iwmlib.studies.schema.SolvedRecord`), the stored key
+    and schema, the problem, method, budget and seed,
     that the design has the task's layouts, that its indices are those of
     its design (re-evaluated, to :data:`CACHE_RTOL`), that the default
     indices are those of the base design and that a feasible record holds
@@ -237,6 +239,9 @@ def cache_problem(record: Any, task: Task, key: str, default: Mapping[str, float
     """
     if not isinstance(record, dict):
         return f"not a record ({type(record).__name__})"
+    problems = type_problems(record, SolvedRecord, "the record")
+    if problems:
+        return f"it does not conform to its type ({problems[0]})"
     problem = task.problem
     expected = {
         "key": key,
@@ -303,7 +308,7 @@ DERIVED_FIELDS: tuple[str, ...] = (
 )
 
 
-def rederived(record: Mapping, task: Task) -> dict:
+def rederived(record: SolvedRecord, task: Task) -> SolvedRecord:
     """``record`` with its :data:`DERIVED_FIELDS` recomputed from its (verified) indices, design and problem.
 
     The limits from the default indices and the problem, slacks, active
@@ -313,8 +318,8 @@ def rederived(record: Mapping, task: Task) -> dict:
     """
     problem = task.problem
     limits = problem_limits(problem, record["default"])
-    values = {i: record[i] for i in INDEX_NAMES}
-    out = {**record, **derived_fields(values, record["default"], limits)}
+    values = {i: index_value(record, i) for i in INDEX_NAMES}
+    out = cast(SolvedRecord, {**record, **derived_fields(values, record["default"], limits)})
     disagreement = crosscheck(problem, design_from_record(record), values)
     out["crosscheck_rel_diff"] = disagreement
     out["crosscheck_ok"] = bool(disagreement <= CROSSCHECK_RTOL)
@@ -400,7 +405,7 @@ class Context:
         points = tuple(dict(p) for p in start_points if p)
         return Task(labels, problem, self.method, budget, self.seed, points)
 
-    def _checked(self, task: Task, key: str) -> dict | None:
+    def _checked(self, task: Task, key: str) -> SolvedRecord | None:
         """The cached record of ``task`` if it passes :func:`cache_problem`, else None (reported).
 
         A record whose exact content was verified before (in this process,
@@ -443,13 +448,13 @@ class Context:
         _VERIFIED[key] = self.verified[key] = content_digest(raw)
         return corrected
 
-    def run(self, tasks: Sequence[Task], stage: str) -> list[dict]:
+    def run(self, tasks: Sequence[Task], stage: str) -> list[StudyRecord]:
         """Records of ``tasks`` (verified cached ones read, the rest optimised in parallel)."""
         from joblib import Parallel, delayed, parallel_config
         from tqdm.auto import tqdm
 
         keys = [task.key for task in tasks]
-        records: list[dict | None] = [self._checked(task, key) for task, key in zip(tasks, keys)]
+        records: list[SolvedRecord | None] = [self._checked(task, key) for task, key in zip(tasks, keys)]
         todo = [i for i, rec in enumerate(records) if rec is None]
         with tqdm(
             total=len(tasks),
@@ -478,11 +483,17 @@ class Context:
                     _VERIFIED[keys[i]] = self.verified[keys[i]] = content_digest(path.read_bytes())
                     records[i] = record
                     bar.update()
-        return [self.labelled(task.labels, cast(dict, rec)) for task, rec in zip(tasks, records)]  # all filled now
+        return [self.labelled(task.labels, cast(SolvedRecord, rec)) for task, rec in zip(tasks, records)]  # all filled
 
-    def labelled(self, labels: Mapping, record: Mapping) -> dict:
-        """A study record: study name, labels and profile, then the optimisation record."""
-        return {"study": self.name, **labels, "profile": self.profile_name, **record}
+    def labelled(self, labels: Mapping[str, Any], record: Mapping[str, Any]) -> StudyRecord:
+        """A study record: study name, labels and profile, then the optimisation record.
+
+        ``labels`` are the study's own (``case``, ``group``, ``stage`` and
+        those of its record type, :mod:`iwmlib.studies.schema`); the record
+        is checked against its study's type when it is stored
+        (:func:`iwmlib.studies.schema.to_json`).
+        """
+        return cast(StudyRecord, {"study": self.name, **labels, "profile": self.profile_name, **record})
 
     def record_ledger(self) -> None:
         """Add what this run verified or wrote to the results directory's ledger (:mod:`~iwmlib.studies.ledger`)."""
@@ -570,26 +581,27 @@ def start_point(problem: Problem, records: Iterable[Mapping | None]) -> dict[str
     return point
 
 
-def default_record() -> dict:
+def default_record() -> DesignRecord:
     """The benchmark design as a record (``{slot: {"layout": ..., symbol: value}}``)."""
     return Design().as_record()
 
 
-def _selected(records: Sequence[dict], stage: Stage) -> list[int]:
+def _selected(records: Sequence[StudyRecord], stage: Stage) -> list[int]:
     """Indices of the records (of one objective) that enter ``stage``."""
-    order = sorted(range(len(records)), key=lambda i: records[i][records[i]["objective"]])
+    values = [index_value(record, record["objective"]) for record in records]
+    order = sorted(range(len(records)), key=lambda i: values[i])
     if not order:
         return []
-    best_value = records[order[0]][records[order[0]]["objective"]]
+    best_value = values[order[0]]
     chosen = [
         i
         for rank, i in enumerate(order)
-        if rank < (stage.keep or 0) or records[i][records[i]["objective"]] <= best_value * (1.0 + stage.tolerance)
+        if rank < (stage.keep or 0) or values[i] <= best_value * (1.0 + stage.tolerance)
     ]
     return chosen[: stage.cap] if stage.cap is not None else chosen
 
 
-def staged(ctx: Context, specs: Sequence[tuple[dict, Problem, list]], stages: Sequence[Stage]) -> list[dict]:
+def staged(ctx: Context, specs: Sequence[tuple[dict, Problem, list]], stages: Sequence[Stage]) -> list[StudyRecord]:
     """Optimise every (labels, problem, start points) in ``stages`` (screen, ..., refine).
 
     The first stage optimises every combination; each later one the

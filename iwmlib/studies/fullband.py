@@ -27,6 +27,7 @@ from .records import (
     find_best,
     optimised_slots,
 )
+from .schema import FullbandRecord, Jm_H2Check
 from .summary import summary_row
 
 __all__ = ["STUDY", "FULLBAND_PROBLEMS", "EXACT_RTOL", "jm_h2_check", "run_fullband", "summarise_fullband"]
@@ -56,7 +57,7 @@ def _exact_jm_h2(design, params: VehicleParameters, road: Road) -> float:
     return float(road.h2_scale * math.sqrt(h2_squared_exact([gap], den)[0]))
 
 
-def jm_h2_check(record: Mapping, params: VehicleParameters, road: Road) -> dict:
+def jm_h2_check(record: Mapping, params: VehicleParameters, road: Road) -> Jm_H2Check:
     """Jm_H2 of a record's design by a second method, against the record's (polynomial-route) value.
 
     The second method is the state-space route (Lyapunov equation,
@@ -70,7 +71,7 @@ def jm_h2_check(record: Mapping, params: VehicleParameters, road: Road) -> dict:
     Parameters
     ----------
     record : mapping
-        A study record (:class:`~iwmlib.studies.records.StudyRecord`) with
+        A study record (:class:`~iwmlib.studies.schema.StudyRecord`) with
         its design and ``Jm_H2`` [m].
     params : VehicleParameters
         The vehicle [kg, N/m] of the record's run.
@@ -79,7 +80,7 @@ def jm_h2_check(record: Mapping, params: VehicleParameters, road: Road) -> dict:
 
     Returns
     -------
-    dict
+    Jm_H2Check
         ``method`` ("state-space"), ``Jm_H2`` [m] and ``rel_diff`` of that
         method; ``exact_Jm_H2`` [m] and ``exact_rel_diff`` where the exact
         solve was needed (else None); ``ok``: one of the two agrees.
@@ -88,19 +89,28 @@ def jm_h2_check(record: Mapping, params: VehicleParameters, road: Road) -> dict:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
         other = evaluate(design, iwm_model(params), road, method="state-space").Jm_H2
+    if other is None:  # only a model without a motor has none
+        raise ValueError("the state-space route gave no Jm_H2: the model has no motor")
     value = record["Jm_H2"]
     diff = abs(other - value) / abs(value)
-    out = {"method": "state-space", "Jm_H2": other, "rel_diff": diff, "exact_Jm_H2": None, "exact_rel_diff": None}
+    exact: float | None = None
+    exact_diff: float | None = None
     ok = diff <= CROSSCHECK_RTOL
     if not ok:
         exact = _exact_jm_h2(design, params, road)
-        out["exact_Jm_H2"], out["exact_rel_diff"] = exact, abs(exact - value) / abs(value)
-        ok = out["exact_rel_diff"] <= EXACT_RTOL
-    out["ok"] = bool(ok)
-    return out
+        exact_diff = abs(exact - value) / abs(value)
+        ok = exact_diff <= EXACT_RTOL
+    return {
+        "method": "state-space",
+        "Jm_H2": other,
+        "rel_diff": diff,
+        "exact_Jm_H2": exact,
+        "exact_rel_diff": exact_diff,
+        "ok": bool(ok),
+    }
 
 
-def run_fullband(ctx: Context, dependency: Dependency) -> list[dict]:
+def run_fullband(ctx: Context, dependency: Dependency) -> list[FullbandRecord]:
     """The ``fullband`` study's records (see the module docstring).
 
     Parameters
@@ -117,7 +127,7 @@ def run_fullband(ctx: Context, dependency: Dependency) -> list[dict]:
     list of dict
         Per problem, the bush and all-parameter records, each with its ``problem`` and ``Jm_H2_check``.
     """
-    records = []
+    records: list[FullbandRecord] = []
     for name, (objective, relaxation, jm_h2) in FULLBAND_PROBLEMS.items():
 
         def problem_of(lay, objective=objective, relaxation=relaxation, jm_h2=jm_h2):
@@ -130,7 +140,7 @@ def run_fullband(ctx: Context, dependency: Dependency) -> list[dict]:
     return records
 
 
-def summarise_fullband(records: Sequence[Mapping]) -> list[dict]:
+def summarise_fullband(records: Sequence[FullbandRecord]) -> list[dict]:
     """For each problem of the ``fullband`` study: damper bushes, best bush pair, best all-parameter design.
 
     Each row gives the problem's objective; a second row gives the other gap index (Jm or Jm_H2).

@@ -5,17 +5,18 @@ The three best bush pairs of ``bushes``, each with every strut layout.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 
 from .common import Dependency, Study, all_parameter_records
 from .engine import Context
 from .records import find_best
+from .schema import StudyRecord
 from .summary import summary_row
 
 __all__ = ["STUDY", "run_jm_all", "summarise_jm_all"]
 
 
-def run_jm_all(ctx: Context, dependency: Dependency) -> list[dict]:
+def run_jm_all(ctx: Context, dependency: Dependency) -> list[StudyRecord]:
     """The ``jm_all`` study's records (see the module docstring).
 
     Parameters
@@ -35,7 +36,7 @@ def run_jm_all(ctx: Context, dependency: Dependency) -> list[dict]:
     return all_parameter_records(ctx, dependency("bushes"), lambda lay: ctx.problem("Jm", lay))
 
 
-def summarise_jm_all(records: Sequence[Mapping]) -> list[dict]:
+def summarise_jm_all(records: Sequence[StudyRecord]) -> list[dict]:
     """The best all-parameter design for Jm.
 
     Parameters

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from typing import Any, cast
 
 import numpy as np
 
@@ -29,12 +30,13 @@ from .records import (
     pareto_fronts,
     record_fronts,
 )
+from .schema import ParetoRecord, StudyRecord, absorber_at, index_value
 from .summary import summary_row
 
 __all__ = ["STUDY", "check_pareto_options", "run_pareto", "summarise_pareto"]
 
 
-def _pareto_front(ctx: Context, design_set: str, front: str, source: dict) -> list[dict]:
+def _pareto_front(ctx: Context, design_set: str, front: str, source: StudyRecord) -> list[ParetoRecord]:
     """One front by the epsilon-constraint method, the layouts those of ``source``.
 
     Its two ends first (x minimised with y free; y minimised with x free;
@@ -48,7 +50,7 @@ def _pareto_front(ctx: Context, design_set: str, front: str, source: dict) -> li
     """
     comfort = ctx.options.get("comfort", "J1")
     x, y, held = pareto_fronts(comfort)[front]
-    lay = {slot: source[slot]["layout"] for slot in optimised_slots(source)}
+    lay = {slot: absorber_at(source, slot)["layout"] for slot in optimised_slots(source)}
     # with another comfort index, J1 is free and that index takes its place (held where J1 was)
     swapped = {"J1": PARETO_FREE, **({comfort: 1.0} if held == comfort else {})} if comfort != "J1" else {}
 
@@ -65,7 +67,8 @@ def _pareto_front(ctx: Context, design_set: str, front: str, source: dict) -> li
         ends.append(
             ctx.task({**labels, "end": objective}, p, ctx.profile.budget, [start_point(p, [source, default_record()])])
         )
-    x_end, y_end = ctx.run(ends, f"{design_set} {front}: ends")
+    # the front's records are read by the indices x and y, known at run time: as plain dicts here
+    x_end, y_end = (cast("dict[str, Any]", rec) for rec in ctx.run(ends, f"{design_set} {front}: ends"))
     lo, hi = y_end[y], x_end[y]
     default = x_end["default"][y]
     tasks = []
@@ -81,13 +84,15 @@ def _pareto_front(ctx: Context, design_set: str, front: str, source: dict) -> li
                 )
             )
     # the single-objective optimum the layouts came from is a verified design of the same problem class too
-    origin = {**source, **labels, "study": ctx.name, "profile": ctx.profile_name, "end": "source"}
+    origin: dict[str, Any] = {**source, **labels, "study": ctx.name, "profile": ctx.profile_name, "end": "source"}
     origin["source_study"] = source["study"]
     if swapped:  # another comfort index: the J1 optimum joins only as a design of this front's problem (x_end's limits)
         limits = {k: v for k, v in x_end["limits"].items() if v is not None}
-        values = {i: source[i] for i in INDEX_NAMES}
+        values = {i: index_value(source, i) for i in INDEX_NAMES}
         origin.update(derived_fields(values, source["default"], limits))
-    interior = _repaired(ctx, tasks, ctx.run(tasks, f"{design_set} {front}"), [x_end, y_end, origin], x)
+    interior = _repaired(
+        ctx, tasks, [dict(r) for r in ctx.run(tasks, f"{design_set} {front}")], [x_end, y_end, origin], x
+    )
     records = [x_end, y_end, origin] + interior
     ok = [r["feasible"] and r["fallback"] is None for r in records]
     points = [(r[x], r[y]) for r in records]
@@ -96,10 +101,11 @@ def _pareto_front(ctx: Context, design_set: str, front: str, source: dict) -> li
     marks = [next(it) if good else False for good in ok]
     front_idx = [i for i, m in enumerate(marks) if m]
     knee_at = front_idx[knee([points[i] for i in front_idx])] if front_idx else None
-    return [
+    marked = [
         {**rec, "minimised": x, "epsilon_index": y, "held": held, "nondominated": mark, "knee": i == knee_at}
         for i, (rec, mark) in enumerate(zip(records, marks))
     ]
+    return cast("list[ParetoRecord]", marked)  # checked as such when stored (iwmlib.studies.schema.to_json)
 
 
 def _meets(record: Mapping, limits: Mapping[str, float]) -> bool:
@@ -108,7 +114,9 @@ def _meets(record: Mapping, limits: Mapping[str, float]) -> bool:
     return good and all(record[name] <= limit for name, limit in limits.items())
 
 
-def _repaired(ctx: Context, tasks: Sequence, records: list[dict], others: Sequence[dict], x: str) -> list[dict]:
+def _repaired(
+    ctx: Context, tasks: Sequence, records: list[dict[str, Any]], others: Sequence[dict[str, Any]], x: str
+) -> list[dict[str, Any]]:
     """The front's points again where another record of the front holds a point's limits with a smaller x.
 
     All points run side by side, each from the front's ends, so one can
@@ -118,7 +126,7 @@ def _repaired(ctx: Context, tasks: Sequence, records: list[dict], others: Sequen
     its two results is kept.
     """
 
-    def better_seed(i: int, out: list[dict]) -> dict | None:
+    def better_seed(i: int, out: list[dict[str, Any]]) -> dict[str, Any] | None:
         rec = out[i]
         limits = {k: v for k, v in rec["limits"].items() if v is not None}
         mine = rec[x] if rec["feasible"] and rec["fallback"] is None else math.inf
@@ -135,7 +143,8 @@ def _repaired(ctx: Context, tasks: Sequence, records: list[dict], others: Sequen
             where.append(i)
             seeds.append(seed)
     results = ctx.run(again, "front points started again from a better neighbour") if again else []
-    for i, rec, seed in zip(where, results, seeds):
+    for i, result, seed in zip(where, results, seeds):
+        rec = dict(result)
         if not (rec["feasible"] and rec["fallback"] is None and rec[x] <= seed[x]):
             rec = _adopted(rec, seed)  # the neighbour's design is a verified design of this point's problem
         out[i] = rec
@@ -149,7 +158,7 @@ def _repaired(ctx: Context, tasks: Sequence, records: list[dict], others: Sequen
     return out
 
 
-def _adopted(record: Mapping, seed: Mapping) -> dict:
+def _adopted(record: Mapping[str, Any], seed: Mapping[str, Any]) -> dict[str, Any]:
     """``record`` (a front point) holding the design and indices of ``seed``, which meets its limits.
 
     The derived fields follow from the seed's indices and the point's own
@@ -170,7 +179,7 @@ def _adopted(record: Mapping, seed: Mapping) -> dict:
     }
 
 
-def run_pareto(ctx: Context, dependency: Dependency) -> list[dict]:
+def run_pareto(ctx: Context, dependency: Dependency) -> list[ParetoRecord]:
     """The ``pareto`` study's records (see the module docstring).
 
     Parameters
@@ -189,7 +198,7 @@ def run_pareto(ctx: Context, dependency: Dependency) -> list[dict]:
     """
     every = dependency("all")
     strut = dependency("strut")
-    records = []
+    records: list[ParetoRecord] = []
     for design_set, source in ((PARETO_ALL, every), (PARETO_STRUT, strut)):
         for front, (x, _, _) in pareto_fronts(ctx.options.get("comfort", "J1")).items():
             origin = best(source, objective="J1" if x == "J1_Wk" else x)  # J1_Wk: the J1 optimum's layouts
@@ -222,7 +231,7 @@ def check_pareto_options(options: Mapping, profile: Profile, params: VehiclePara
     return check_comfort(options, "pareto")
 
 
-def summarise_pareto(records: Sequence[Mapping]) -> list[dict]:
+def summarise_pareto(records: Sequence[ParetoRecord]) -> list[dict]:
     """The two ends and the knee of each front of the ``pareto`` study (both indices of each).
 
     Parameters

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from typing import Any
+from typing import Any, cast
 
 from ..indices import evaluate
 from ..model import iwm_model
@@ -29,6 +29,7 @@ from .records import (
     bound_record,
     case_label,
 )
+from .schema import BoundRecord, StudyRecord, absorber_at, index_value
 from .summary import summary_row
 
 __all__ = ["STUDY", "SNAP_RTOL", "BOUND_SEARCHES", "run_passive_bound", "summarise_passive_bound"]
@@ -70,16 +71,21 @@ def _realisations(record: Mapping, slots: Sequence[str]) -> dict[str, dict]:
     return out
 
 
-def _bound_result(ctx: Context, name: str, record: dict, layout: Mapping) -> dict:
-    """The bound of one problem: the search's optimum, or the exactly converted layout optimum if that is better."""
+def _bound_result(
+    ctx: Context, name: str, record: StudyRecord, layout: StudyRecord, searches: dict[str, float | None]
+) -> BoundRecord:
+    """The bound of one problem: the search's optimum, or the exactly converted layout optimum if that is better.
+
+    ``searches`` is the verified optimum of each search [SI] (None: none verified).
+    """
     objective, slots, _ = BOUND_PROBLEMS[name]
     model = iwm_model(ctx.params)
     converted = _as_biquadratic(layout, slots)
     as_layout = evaluate(design_from_record(layout), model, ctx.road).as_dict()
     as_biquadratic = evaluate(converted, model, ctx.road).as_dict()
     check = max(abs(as_biquadratic[i] / as_layout[i] - 1.0) for i in ("J1", "J3", "Jm"))
-    searched = record[objective] if record["fallback"] is None and record["feasible"] else None
-    out = dict(record)
+    searched = index_value(record, objective) if record["fallback"] is None and record["feasible"] else None
+    out: dict[str, Any] = dict(record)
     out["bound_source"] = "search"
     if searched is None or searched > as_biquadratic[objective]:
         rescored = _rescored(record, converted, as_biquadratic)
@@ -87,18 +93,20 @@ def _bound_result(ctx: Context, name: str, record: dict, layout: Mapping) -> dic
             out = {**rescored, "bound_source": "best layout"}
     bound = out[objective]
     realised = _snapped(ctx, out, slots, bound)
-    return {
+    result = {
         **out,
         "bound": bound,
         "search_value": searched,
-        "best_layout": layout[objective],
+        "best_layout": index_value(layout, objective),
         "best_layout_case": layout["case"],
         "best_layout_key": layout.get("key"),
-        "best_layout_design": {slot: dict(layout[slot]) for slot in slots},
-        "gap_percent": percent_change(bound, layout[objective]),
+        "best_layout_design": {slot: dict(absorber_at(layout, slot)) for slot in slots},
+        "gap_percent": percent_change(bound, index_value(layout, objective)),
         "layout_check_rel_diff": check,
         **realised,
+        "searches": searches,
     }
+    return cast(BoundRecord, result)  # checked as such when stored (iwmlib.studies.schema.to_json)
 
 
 #: Largest relative worsening of the bound accepted when coefficients at their search bounds are set to 0.
@@ -141,7 +149,7 @@ def _snapped(ctx: Context, record: Mapping, slots: Sequence[str], bound: float) 
                 design, value, zeroed[slot] = candidate, indices[objective], trial
     chosen = design.as_record()
     return {
-        "realised_design": {slot: chosen[slot] for slot in slots},
+        "realised_design": {slot: absorber_at(chosen, slot) for slot in slots},
         "realised_value": value,
         "zeroed": zeroed,
         "realisation": _realisations(chosen, slots),
@@ -158,7 +166,7 @@ def _search_value(record: Mapping) -> float:
     return record[record["objective"]] if ok else math.inf
 
 
-def run_passive_bound(ctx: Context, dependency: Dependency) -> list[dict]:
+def run_passive_bound(ctx: Context, dependency: Dependency) -> list[BoundRecord]:
     """Each bound by two searches: one started from the best layouts, one free.
 
     A seeded population tends to stay on the layout's face of the positive-real set; the better
@@ -196,13 +204,13 @@ def run_passive_bound(ctx: Context, dependency: Dependency) -> list[dict]:
     for i, (name, layout) in enumerate(zip(BOUND_PROBLEMS, layouts)):
         pair = records[2 * i : 2 * i + 2]
         chosen = min(pair, key=_search_value)
-        values = {rec["search"]: _search_value(rec) for rec in pair}
+        values = {search: _search_value(rec) for search, rec in zip(BOUND_SEARCHES, pair)}  # the tasks' order
         searches = {k: (v if math.isfinite(v) else None) for k, v in values.items()}
-        out.append({**_bound_result(ctx, name, chosen, layout), "searches": searches})
+        out.append(_bound_result(ctx, name, chosen, layout, searches))
     return out
 
 
-def summarise_passive_bound(records: Sequence[Mapping]) -> list[dict]:
+def summarise_passive_bound(records: Sequence[BoundRecord]) -> list[dict]:
     """For each problem of ``passive_bound``: the best three-element layout, then the biquadratic bound.
 
     Parameters

@@ -26,14 +26,16 @@ its ``"limits"`` (J2 among them).
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
+from typing import Any, cast
 
 from ..indices import evaluate
 from ..model import Design, iwm_model
 from ..networks import LAYOUTS, NONIDEAL, PARASITIC_SYMBOLS, absorber, symbols
 from ..optimise import Bounds, Budget, Problem, derived_fields, design_from_record, problem_limits
-from .common import Study
+from .common import Dependency, Study
 from .engine import Context, default_record, start_point
 from .records import STAGE_FULL, best, best_by_pair, case_label
+from .schema import PracticalEvaluation, PracticalRecord, StudyRecord, absorber_at, index_value
 from .summary import summary_row
 
 __all__ = [
@@ -113,18 +115,21 @@ def _dampers(slots: Sequence[str]) -> dict:
     return {**record, "variables": [f"{slot}.c" for slot in slots]}
 
 
-def _candidates(sources: Mapping[str, list[dict]], headline: str) -> list[Mapping]:
+def _candidates(sources: Mapping[str, list[StudyRecord]], headline: str) -> list[Mapping]:
     """The layout combinations re-optimised for a headline: the best of its study, then plain dampers."""
     objective, study, slots = HEADLINES[headline]
     records = sources[study]
     if study == "bushes":
-        pairs = sorted(best_by_pair(records).values(), key=lambda rec: rec[objective])
+        pairs = sorted(best_by_pair(records).values(), key=lambda rec: index_value(rec, objective))
         found = pairs[:CANDIDATES]
     else:
-        mine = sorted((r for r in records if r["objective"] == objective and r["feasible"]), key=lambda r: r[objective])
+        mine = sorted(
+            (r for r in records if r["objective"] == objective and r["feasible"]),
+            key=lambda r: index_value(r, objective),
+        )
         found, seen = [], set()
         for rec in mine:
-            key = tuple(rec[slot]["layout"] for slot in slots)
+            key = tuple(absorber_at(rec, slot)["layout"] for slot in slots)
             if key not in seen:
                 seen.add(key)
                 found.append(rec)
@@ -167,13 +172,13 @@ def _nonideal_design(record: Mapping, slots: Sequence[str], parasitics: tuple[fl
     return design.replace(**changed)
 
 
-def _evaluated(ctx: Context, record: Mapping, headline: str, name: str, parasitics, b_max) -> dict:
+def _evaluated(ctx: Context, record: Mapping, headline: str, name: str, parasitics, b_max) -> PracticalEvaluation:
     """``record``'s design with non-ideal inerters, evaluated against the record's own limits (no optimisation)."""
     objective, _, slots = HEADLINES[headline]
     design = _nonideal_design(record, slots, parasitics)
     values = evaluate(design, iwm_model(ctx.params), ctx.road).as_dict()
     limits = {k: v for k, v in record["limits"].items() if v is not None}
-    return {
+    evaluated: dict[str, Any] = {
         **{k: record[k] for k in ("case", "objective", "default")},
         **design.as_record(),
         **values,
@@ -188,9 +193,10 @@ def _evaluated(ctx: Context, record: Mapping, headline: str, name: str, parasiti
         "fallback": None,
         "variables": record.get("variables", []),
     }
+    return cast(PracticalEvaluation, evaluated)  # checked as such when stored (iwmlib.studies.schema.to_json)
 
 
-def run_practical(ctx: Context, dependency: Callable[[str], list[dict]]) -> list[dict]:
+def run_practical(ctx: Context, dependency: Dependency) -> list[PracticalRecord | PracticalEvaluation]:
     """The study's records (see the module docstring); ``dependency(name)`` gives another study's records.
 
     Parameters
@@ -220,8 +226,8 @@ def run_practical(ctx: Context, dependency: Callable[[str], list[dict]]) -> list
     tasks = []
     for headline in HEADLINES:
         tasks += _capped(problem_of, ctx, headline, _candidates(sources, headline))
-    capped = ctx.run(tasks, "headlines under inertance caps")
-    out = list(capped)
+    capped = cast("list[PracticalRecord]", ctx.run(tasks, "headlines under inertance caps"))  # labels: practical
+    out: list[PracticalRecord | PracticalEvaluation] = list(capped)
     nonideal_tasks = []
     for headline, (objective, _, slots) in HEADLINES.items():
         uncapped = headline_optimum(sources, headline)
@@ -249,10 +255,10 @@ def run_practical(ctx: Context, dependency: Callable[[str], list[dict]]) -> list
                     labels, problem, budgets(ctx.profile_name)[1], [start_point(problem, [chosen, default_record()])]
                 )
             )
-    return out + ctx.run(nonideal_tasks, "non-ideal inerters")
+    return out + cast("list[PracticalRecord]", ctx.run(nonideal_tasks, "non-ideal inerters"))
 
 
-def headline_optimum(sources: Mapping[str, list[dict]], headline: str) -> Mapping:
+def headline_optimum(sources: Mapping[str, list[StudyRecord]], headline: str) -> StudyRecord:
     """The uncapped headline optimum of its own study (the book's headline number).
 
     Parameters
@@ -273,7 +279,7 @@ def headline_optimum(sources: Mapping[str, list[dict]], headline: str) -> Mappin
     objective, study, _ = HEADLINES[headline]
     records = sources[study]
     if study == "bushes":
-        return min(best_by_pair(records).values(), key=lambda rec: rec[objective])
+        return min(best_by_pair(records).values(), key=lambda rec: index_value(rec, objective))
     return best(records, objective=objective)
 
 
@@ -350,7 +356,7 @@ def best_nonideal(records: Sequence[Mapping], headline: str, parasitics: str) ->
     return min(found, key=lambda r: r[objective]) if found else None
 
 
-def summarise_practical(records: Sequence[Mapping]) -> list[dict]:
+def summarise_practical(records: Sequence[PracticalRecord | PracticalEvaluation]) -> list[dict]:
     """For each headline of ``practical``: the best design under each inertance cap (J2 held).
 
     Parameters

@@ -1,27 +1,22 @@
-"""Typed study records, their vocabulary, and the domain queries on them.
+"""The study records' vocabulary, and the domain queries on them.
 
-A study's result is a list of records. Their schema is declared here once
-(:class:`OptimisationRecord`, :class:`StudyRecord`, :class:`SensitivityRecord`;
-every key with its unit), with the group and stage vocabulary as named
-constants, and the questions the book and the command line ask of them
-("the best damper pair", "the relaxation curve") answered by one function
-each. Records stay plain JSON-ready dicts, so the files on disk are readable
-without iwmlib.
+A study's result is a list of records, whose types are declared in
+:mod:`iwmlib.studies.schema` (:class:`~iwmlib.studies.schema.StudyRecord`,
+:class:`~iwmlib.studies.schema.SensitivityRecord`, ...). This module holds the group and stage
+vocabulary as named constants, and answers the questions the book and the
+command line ask of the records ("the best damper pair", "the relaxation
+curve") with one function each. Records stay plain JSON-ready dicts, so
+the files on disk are readable without iwmlib.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from typing import Any, TypedDict
+from typing import Any, TypeVar, cast
 
 from ..quantities import SLOT_SYMBOLS, SLOTS
 
 __all__ = [
-    "RECORD_SCHEMA",
-    "AbsorberRecord",
-    "OptimisationRecord",
-    "StudyRecord",
-    "SensitivityRecord",
     "GROUP_DAMPER",
     "GROUP_SINGLE",
     "GROUP_PAIR",
@@ -31,7 +26,6 @@ __all__ = [
     "FULLBAND_MIN_H2",
     "FULLBAND_H2_HELD",
     "ALL_PARAMETER_GROUP_PREFIX",
-    "FullbandRecord",
     "pair_rank_group",
     "STAGE_FULL",
     "STAGE_SCREEN",
@@ -66,7 +60,6 @@ __all__ = [
     "GROUP_ROBUST_ALL",
     "ROBUST_HEADLINES",
     "ROBUST_SAMPLES",
-    "RobustnessRecord",
     "robust_headline_records",
     "robust_distribution",
     "robust_distributions",
@@ -76,8 +69,8 @@ __all__ = [
     "robust_correlations",
 ]
 
-#: Version of the study result files (:mod:`iwmlib.studies.store`) and of these records.
-RECORD_SCHEMA = "iwm-study-1"
+#: A record type: the queries below return the records they are given, with their type.
+R = TypeVar("R", bound=Mapping[str, Any])
 
 #: Record groups: damper bushes; one inerter bush; a pair of bushes; strut layouts;
 #: the Jm relaxation; all three locations at once.
@@ -205,112 +198,6 @@ def pair_rank_group(rank: int) -> str:
     return f"{ALL_PARAMETER_GROUP_PREFIX}{rank}"
 
 
-class AbsorberRecord(TypedDict, total=False):
-    """One absorber: ``layout`` (a name of :data:`iwmlib.networks.LAYOUTS`) and its element values."""
-
-    layout: str
-    k: float  # stiffness [N/m]
-    c: float  # damping [N s/m]
-    b: float  # inertance [kg]
-
-
-class OptimisationRecord(TypedDict):
-    """What :func:`iwmlib.optimise.optimise` returns (``result.record``)."""
-
-    objective: str  # "J1", "J3" or "Jm"
-    relaxation: float | None  # Jm limit raised by this fraction; None: Jm unconstrained
-    strut: AbsorberRecord
-    stator_bush: AbsorberRecord
-    rotor_bush: AbsorberRecord
-    J1: float  # body acceleration [m/s^2]
-    J3: float  # tyre load [N]
-    Jm: float  # gap deformation, 0-25 Hz [m]
-    Jm_H2: float  # gap deformation, full band [m]
-    default: dict[str, float]  # indices of the default design [SI]
-    limits: dict[str, float | None]  # constraint limits [SI]; None: not constrained
-    slacks: dict[str, float]  # limit minus value [SI]
-    active_constraints: list[str]
-    feasible: bool
-    improvement: dict[str, float]  # change against the default [%]
-    variables: list[str]  # "slot.symbol" names of the optimised values
-    fallback: str | None  # "default" if no candidate held the constraints
-    search_best: float
-    crosscheck_rel_diff: float  # polynomial vs state-space route [relative]
-    crosscheck_ok: bool
-    method: str
-    budget: dict[str, int]
-    seed: int
-    start_points: int  # number of start points given
-    evaluations: int
-    global_evaluations: int
-    wall_time_s: float  # [s]
-    params: dict[str, float]  # vehicle [kg, N/m]
-    road: dict[str, float]  # speed [m/s], kappa [m^3/cycle]
-    bounds: dict[str, list[float]]  # search bounds [N/m, N s/m, kg]
-    schema: str  # optimiser schema (iwmlib.optimise.SCHEMA_VERSION)
-
-
-class StudyRecord(OptimisationRecord):
-    """An optimisation record of a study: labels and its cache key added."""
-
-    study: str
-    case: str  # "H=III-2, G=I-1" (the variable locations)
-    group: str  # one of the GROUP_* constants (or pair_rank_group)
-    stage: str  # one of the STAGE_* constants
-    profile: str
-    key: str  # cache key of the optimisation
-
-
-class Jm_H2Check(TypedDict):
-    """Jm_H2 of a design by a second method (the state-space Lyapunov route)."""
-
-    method: str  # "state-space"
-    Jm_H2: float  # [m]
-    rel_diff: float  # |second - polynomial| / polynomial [relative]
-    exact_Jm_H2: float | None  # [m], exact rational H2 solve, where the state-space route disagreed
-    exact_rel_diff: float | None  # [relative]
-    ok: bool  # rel_diff <= iwmlib.optimise.CROSSCHECK_RTOL, or exact_rel_diff <= 1e-9
-
-
-class FullbandRecord(StudyRecord):
-    """A record of the ``fullband`` study: a study record, its problem and the second-method Jm_H2."""
-
-    problem: str  # FULLBAND_MIN_H2 or FULLBAND_H2_HELD
-    Jm_H2_check: Jm_H2Check
-
-
-class SensitivityRecord(TypedDict):
-    """A grid of the sensitivity study: one or two elements of one location varied (by default c and b)."""
-
-    study: str
-    case: str  # "strut-J1", "strut-J3", "G-Jm", "Y-Jm"
-    profile: str
-    index: str  # the index studied
-    slot: str
-    source_study: str
-    source_case: str
-    strut: AbsorberRecord
-    stator_bush: AbsorberRecord
-    rotor_bush: AbsorberRecord
-    elements: list[str]  # the varied element symbols ("k", "c", "b"): grid rows, then columns
-    span: float  # relative variation of each element (0.2 = +-20 %)
-    factors: list[float]  # the factors of each varied element
-    row_factors: list[float]  # factors of elements[0] ([1.0] if the absorber lacks it)
-    column_factors: list[float]  # factors of elements[1] ([1.0] if none or the absorber lacks it)
-    element_factors: dict[str, list[float]]  # {symbol: factors} of each element asked for
-    grid: list[list[float]]  # the index over the grid [SI], rows x columns
-    grids: dict[str, list[list[float]]]  # every index over the grid [SI]
-    optimum: float  # [SI]
-    default: float  # [SI]
-    worst: float  # [SI]
-    worst_factors: dict[str, float]
-    worst_change_percent: float  # [%]
-    improvement_vs_default_percent: float  # [%]
-    optimum_improvement_percent: float  # [%]
-    limits: dict[str, float | None]
-    worst_constraint_ratio: dict[str, float]
-
-
 # --------------------------------------------------------------------------
 # accessors
 
@@ -354,10 +241,10 @@ def optimised_slots(record: Mapping) -> list[str]:
 
 
 def best(
-    records: Iterable[Mapping],
+    records: Iterable[R],
     objective: str | None = None,
     where: Callable[[Mapping], bool] | Mapping[str, Any] | None = None,
-) -> dict:
+) -> R:
     """The feasible record with the lowest objective value.
 
     Parameters
@@ -397,10 +284,10 @@ def best(
     objectives = {rec["objective"] for rec in candidates}
     if len(objectives) > 1:
         raise ValueError(f"records minimise different indices ({', '.join(sorted(objectives))}); pass objective=")
-    return dict(min(candidates, key=lambda rec: rec[rec["objective"]]))
+    return cast(R, dict(min(candidates, key=lambda rec: rec[rec["objective"]])))
 
 
-def find_best(records: Iterable[Mapping], **kwargs) -> dict | None:
+def find_best(records: Iterable[R], **kwargs) -> R | None:
     """:func:`best`, or None where no record matches.
 
     Parameters
@@ -431,7 +318,7 @@ def find_best(records: Iterable[Mapping], **kwargs) -> dict | None:
         return None
 
 
-def best_damper(records: Iterable[Mapping], slots: Sequence[str]) -> dict:
+def best_damper(records: Iterable[R], slots: Sequence[str]) -> R:
     """Best Jm record of the damper bushes at exactly ``slots`` (the bush study).
 
     Parameters
@@ -454,7 +341,7 @@ def best_damper(records: Iterable[Mapping], slots: Sequence[str]) -> dict:
     return best(records, "Jm", lambda r: r.get("group") == GROUP_DAMPER and optimised_slots(r) == wanted)
 
 
-def best_single(records: Iterable[Mapping], slot: str) -> dict:
+def best_single(records: Iterable[R], slot: str) -> R:
     """Best Jm record with one inerter-integrated bush at ``slot`` (the bush study).
 
     Parameters
@@ -476,7 +363,7 @@ def best_single(records: Iterable[Mapping], slot: str) -> dict:
     return best(records, "Jm", lambda r: r.get("group") == GROUP_SINGLE and optimised_slots(r) == [slot])
 
 
-def best_pair(records: Iterable[Mapping]) -> dict:
+def best_pair(records: Iterable[R]) -> R:
     """Best Jm record over every pair of bush layouts (the bush study).
 
     Parameters
@@ -496,9 +383,7 @@ def best_pair(records: Iterable[Mapping]) -> dict:
     return best(records, "Jm", {"group": GROUP_PAIR})
 
 
-def best_by_pair(
-    records: Iterable[Mapping], group: str | None = None, index: str = "Jm"
-) -> dict[tuple[str, str], Mapping]:
+def best_by_pair(records: Iterable[R], group: str | None = None, index: str = "Jm") -> dict[tuple[str, str], R]:
     """Feasible record of each (G, Y) layout pair with the lowest ``index`` (Jm by default).
 
     Parameters
@@ -516,7 +401,7 @@ def best_by_pair(
     dict of (str, str) to dict
         (stator bush layout, rotor bush layout) -> record.
     """
-    found: dict[tuple[str, str], Mapping] = {}
+    found: dict[tuple[str, str], R] = {}
     for rec in records:
         if rec["feasible"] and (group is None or rec.get("group") == group):
             pair = (rec["stator_bush"]["layout"], rec["rotor_bush"]["layout"])
@@ -525,7 +410,7 @@ def best_by_pair(
     return found
 
 
-def relaxation_curve(records: Iterable[Mapping], objective: str) -> list[Mapping]:
+def relaxation_curve(records: Iterable[R], objective: str) -> list[R]:
     """Records of the relaxation study minimising ``objective``, by rising Jm limit (removed last).
 
     Parameters
@@ -671,7 +556,7 @@ def knee(points: Sequence[Sequence[float]]) -> int:
     return int(np.argmin(scaled.sum(axis=1)))
 
 
-def pareto_front(records: Iterable[Mapping], front: str, design_set: str) -> list[Mapping]:
+def pareto_front(records: Iterable[R], front: str, design_set: str) -> list[R]:
     """The distinct nondominated designs of one front of the ``pareto`` study, by rising minimised index.
 
     A front point that adopted a neighbour's design (``adopted``) has the
@@ -694,7 +579,7 @@ def pareto_front(records: Iterable[Mapping], front: str, design_set: str) -> lis
     """
     mine = [r for r in records if r.get("front") == front and r.get("design_set") == design_set and r["nondominated"]]
     x, y, _ = front_indices(front)
-    distinct: dict[tuple[float, float], Mapping] = {}
+    distinct: dict[tuple[float, float], R] = {}
     for rec in mine:
         point = (rec[x], rec[y])
         if point not in distinct or (rec["knee"] and not distinct[point]["knee"]):
@@ -705,7 +590,7 @@ def pareto_front(records: Iterable[Mapping], front: str, design_set: str) -> lis
 # --------------------------------------------------------------------------
 # passive_bound (beyond the paper): the best positive-real biquadratic admittances
 
-__all__ += ["GROUP_BOUND", "BOUND_PROBLEMS", "BOUND_STARTS", "BoundRecord", "bound_layout_record"]
+__all__ += ["GROUP_BOUND", "BOUND_PROBLEMS", "BOUND_STARTS", "bound_layout_record"]
 __all__ += ["bound_layout_records", "bound_record"]
 
 #: Start points of each bound search: the best layout combinations of the same problem (then the default dampers).
@@ -723,34 +608,7 @@ BOUND_PROBLEMS: dict[str, tuple[str, tuple[str, ...], str]] = {
 }
 
 
-class BoundRecord(StudyRecord):
-    """A record of the ``passive_bound`` study: every location of ``locations`` a biquadratic admittance.
-
-    The absorbers of ``locations`` are ``{"layout": "biquadratic", "num":
-    [a2, a1, a0], "den": [d2, d1, d0]}`` (Y in N s/m, s in rad/s).
-    """
-
-    problem: str  # a key of BOUND_PROBLEMS
-    locations: list[str]  # the biquadratic locations, in SLOTS order
-    bound: float  # the objective of the best biquadratic design [SI]
-    bound_source: str  # "search" or "best layout" (the layout optimum itself, exactly converted, was better)
-    search: str  # which search gave the record: "seeded" (from the best layouts) or "free" (from the default)
-    searches: dict[str, float | None]  # the verified optimum of each search [SI] (None: none verified)
-    search_value: float | None  # the objective of the better search's verified optimum [SI]
-    best_layout: float  # the objective of the best three-element layout design of the same problem [SI]
-    best_layout_case: str  # its layouts ("H=III-4, G=III-3, Y=III-3")
-    best_layout_key: str  # cache key of its optimisation
-    best_layout_design: dict[str, AbsorberRecord]  # its absorbers at ``locations``
-    gap_percent: float  # 100 (bound / best_layout - 1) [%], never positive beyond rounding (~1e-14 %)
-    layout_check_rel_diff: float  # best layout design evaluated as biquadratics vs as layouts [relative]
-    realised_design: dict[str, dict]  # per location: the realised biquadratic (quantities at bounds -> 0)
-    realised_value: float  # the objective of the realised design [SI], within 1e-7 (relative) of the bound
-    zeroed: dict[str, list[str]]  # per location: the searched quantities (a2, a0, d2, d0, e) set to 0
-    realisation: dict[str, dict]  # per location: network, method, elements, counts, values, max_rel_error (or
-    # error), and nearest_layout: the closest three-element layout (layout, values, max_rel_diff of Y over 0.1-25 Hz)
-
-
-def bound_layout_record(records: Iterable[Mapping], objective: str, locations: Sequence[str]) -> dict:
+def bound_layout_record(records: Iterable[R], objective: str, locations: Sequence[str]) -> R:
     """The best feasible record of ``objective`` whose optimised locations are exactly ``locations``.
 
     Records reporting the default design (``fallback``) are left out.
@@ -779,7 +637,7 @@ def bound_layout_record(records: Iterable[Mapping], objective: str, locations: S
     return best(records, objective, lambda r: optimised_slots(r) == wanted and r.get("fallback") is None)
 
 
-def bound_layout_records(records: Iterable[Mapping], objective: str, locations: Sequence[str], count: int) -> list:
+def bound_layout_records(records: Iterable[R], objective: str, locations: Sequence[str], count: int) -> list[R]:
     """The ``count`` best layout combinations (one record each, best first) of :func:`bound_layout_record`'s kind.
 
     Parameters
@@ -808,13 +666,13 @@ def bound_layout_records(records: Iterable[Mapping], objective: str, locations: 
         and r.get("fallback") is None
         and optimised_slots(r) == wanted
     ]
-    by_case: dict[str, Mapping] = {}
+    by_case: dict[str, R] = {}
     for rec in sorted(mine, key=lambda r: r[objective]):
         by_case.setdefault(rec["case"], rec)
-    return [dict(rec) for rec in list(by_case.values())[:count]]
+    return [cast(R, dict(rec)) for rec in list(by_case.values())[:count]]
 
 
-def bound_record(records: Iterable[Mapping], problem: str) -> dict:
+def bound_record(records: Iterable[R], problem: str) -> R:
     """The record of one problem (a key of :data:`BOUND_PROBLEMS`) of the ``passive_bound`` study.
 
     Parameters
@@ -827,7 +685,7 @@ def bound_record(records: Iterable[Mapping], problem: str) -> dict:
     Returns
     -------
     dict
-        A copy of the record (:class:`BoundRecord`).
+        A copy of the record (:class:`~iwmlib.studies.schema.BoundRecord`).
 
     Raises
     ------
@@ -836,7 +694,7 @@ def bound_record(records: Iterable[Mapping], problem: str) -> dict:
     """
     for rec in records:
         if rec.get("problem") == problem and rec.get("group") == GROUP_BOUND:
-            return dict(rec)
+            return cast(R, dict(rec))
     raise ValueError(f"no passive_bound record of problem {problem!r}")
 
 
@@ -859,21 +717,7 @@ ROBUST_HEADLINES: dict[str, tuple[str, str, str]] = {
 ROBUST_SAMPLES: tuple[str, ...] = ("nominal", "random", "eq7")
 
 
-class RobustnessRecord(StudyRecord):
-    """A record of the ``robustness`` study: a study record of one vehicle drawn around Table 1."""
-
-    headline: str  # a key of ROBUST_HEADLINES
-    draw: int  # 0: the base vehicle; 1, 2, ...: the drawn vehicles (params: its masses and stiffnesses)
-    sample: str  # one of ROBUST_SAMPLES
-    eq7_consistent: bool  # its default J1, J3, Jm round to the paper's Eq. 7 at two significant digits
-    factors: dict[str, float]  # drawn factor of each reconstructed Table 1 value [-]
-    span: float  # relative half-width of the draws (0.15 = +-15 %)
-    unsprung_total: str  # "kept" (masses rescaled to the stated total) or "free"
-    base_rank: int  # bush pairs only: rank of the pair for the base vehicle (1: its best pair)
-    every_pair: bool  # bush pairs only: this vehicle screened every pair (not only the shortlist)
-
-
-def robust_headline_records(records: Iterable[Mapping]) -> dict[int, dict[str, dict]]:
+def robust_headline_records(records: Iterable[R]) -> dict[int, dict[str, R]]:
     """Per draw, the best feasible record of each headline (``{draw: {headline: record}}``).
 
     The best bush pair of a draw is the lowest Jm over every pair it
@@ -891,7 +735,7 @@ def robust_headline_records(records: Iterable[Mapping]) -> dict[int, dict[str, d
         Draw number (0: the base vehicle) -> headline of
         :data:`ROBUST_HEADLINES` -> record, by draw.
     """
-    out: dict[int, dict[str, dict]] = {}
+    out: dict[int, dict[str, R]] = {}
     for rec in records:
         headline = rec.get("headline")
         if headline not in ROBUST_HEADLINES or not rec.get("feasible"):
@@ -899,7 +743,7 @@ def robust_headline_records(records: Iterable[Mapping]) -> dict[int, dict[str, d
         index = rec.get("objective") or ROBUST_HEADLINES[headline][1]  # the comfort option may replace J1
         mine = out.setdefault(rec["draw"], {})
         if headline not in mine or rec[index] < mine[headline][index]:
-            mine[headline] = dict(rec)
+            mine[headline] = cast(R, dict(rec))
     return dict(sorted(out.items()))
 
 

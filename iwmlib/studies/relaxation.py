@@ -6,17 +6,18 @@ The best strut layout of ``strut`` for J1 and for J3, the Jm limit raised 0 %, 5
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 
 from .common import Dependency, Study
 from .engine import Context, start_point
 from .records import GROUP_RELAXATION, STAGE_FULL, best, case_label, relaxation_curve
+from .schema import StudyRecord
 from .summary import summary_row
 
 __all__ = ["STUDY", "run_relaxation", "summarise_relaxation"]
 
 
-def run_relaxation(ctx: Context, dependency: Dependency) -> list[dict]:
+def run_relaxation(ctx: Context, dependency: Dependency) -> list[StudyRecord]:
     """The ``relaxation`` study's records (see the module docstring).
 
     Parameters
@@ -45,7 +46,7 @@ def run_relaxation(ctx: Context, dependency: Dependency) -> list[dict]:
     return ctx.run(tasks, "Jm relaxation")
 
 
-def summarise_relaxation(records: Sequence[Mapping]) -> list[dict]:
+def summarise_relaxation(records: Sequence[StudyRecord]) -> list[dict]:
     """Every point of the two relaxation curves.
 
     Parameters

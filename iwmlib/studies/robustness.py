@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 import warnings
 from collections.abc import Mapping, Sequence
+from typing import cast
 
 from ..cache import cache_key
 from ..indices import evaluate
@@ -39,6 +40,7 @@ from .records import (
     robust_distributions,
     robust_headline_records,
 )
+from .schema import RobustnessRecord, StudyRecord, absorber_at
 from .summary import summary_row
 
 __all__ = [
@@ -223,14 +225,16 @@ def _robust_labels(ctx: Context, draw: VehicleDraw, sample: str, eq7: bool, head
     }
 
 
-def _base_pair_ranking(bushes: Sequence[dict], layouts: Sequence[str]) -> list[tuple[str, str]]:
+def _base_pair_ranking(bushes: Sequence[StudyRecord], layouts: Sequence[str]) -> list[tuple[str, str]]:
     """Every (G, Y) bush layout pair but the damper pair, best first by the base vehicle's Jm (``bushes`` study)."""
     found = best_by_pair(bushes, GROUP_PAIR)
     pairs = [(g, y) for g in layouts for y in layouts if (g, y) != ("I-1", "I-1")]
     return sorted(pairs, key=lambda pair: found[pair]["Jm"] if pair in found else math.inf)
 
 
-def _robust_all_refine(ctx: Context, tasks: Sequence, records: Sequence[dict], sources: Mapping[str, dict]) -> list:
+def _robust_all_refine(
+    ctx: Context, tasks: Sequence, records: Sequence[StudyRecord], sources: Mapping[str, StudyRecord]
+) -> list:
     """Refining tasks of the ``all_refine`` vehicles with the smallest all-parameter gain, per objective."""
     settings = ROBUSTNESS_SETTINGS[ctx.profile_name]
     refine = []
@@ -247,7 +251,7 @@ def _robust_all_refine(ctx: Context, tasks: Sequence, records: Sequence[dict], s
     return refine
 
 
-def run_robustness(ctx: Context, dependency: Dependency) -> list[dict]:
+def run_robustness(ctx: Context, dependency: Dependency) -> list[RobustnessRecord]:
     """Per vehicle: both damper bushes, the bush pairs (screened, the best refined), all parameters for J1, J3.
 
     Every optimisation of a drawn vehicle starts from the base vehicle's
@@ -303,7 +307,7 @@ def run_robustness(ctx: Context, dependency: Dependency) -> list[dict]:
 
         for headline, source in sources.items():
             objective = ROBUST_OBJECTIVES[headline]
-            lay = {slot: source[slot]["layout"] for slot in optimised_slots(source)}
+            lay = {slot: absorber_at(source, slot)["layout"] for slot in optimised_slots(source)}
             group, budget = groups.get(headline, GROUP_ROBUST_ALL), budgets.get(headline, settings.all_parameters)
             first.append(task(headline, objective, lay, group, STAGE_FULL, budget, [source, default_record()]))
         every_pair = sample == "nominal" or (sample == "random" and draw.index <= settings.full_screen_draws)
@@ -337,10 +341,11 @@ def run_robustness(ctx: Context, dependency: Dependency) -> list[dict]:
             points = [start_point(screened.problem, [records[i]]), start_point(screened.problem, [pair_source])]
             labels = {**screened.labels, "stage": STAGE_REFINE}
             refine.append(ctx.task(labels, screened.problem, settings.pair_refine, points))
-    return records + ctx.run(refine, f"{len(vehicles)} vehicles: refine the best pairs and the smallest gains")
+    refined = ctx.run(refine, f"{len(vehicles)} vehicles: refine the best pairs and the smallest gains")
+    return cast("list[RobustnessRecord]", records + refined)  # their labels (_robust_labels) make them so
 
 
-def summarise_robustness(records: Sequence[Mapping]) -> list[dict]:
+def summarise_robustness(records: Sequence[RobustnessRecord]) -> list[dict]:
     """Per headline: the base vehicle's optimum, and the random draw at the median change (range in ``active``).
 
     Parameters

@@ -21,6 +21,7 @@ from .common import Dependency, Study
 from .engine import Context
 from .profiles import Profile
 from .records import best
+from .schema import SensitivityRecord, StudyRecord, index_value
 
 __all__ = ["STUDY", "SENSITIVITY_MAX_GRID", "check_sensitivity_options", "run_sensitivity", "summarise_sensitivity"]
 
@@ -88,7 +89,7 @@ def check_sensitivity_options(options: Mapping, profile: Profile, params: Vehicl
     return {"elements": elements, "span": float(span), "grid": int(grid)}
 
 
-def _sensitivity_case(ctx: Context, case: str, record: dict, slot: str, index: str) -> dict:
+def _sensitivity_case(ctx: Context, case: str, record: StudyRecord, slot: str, index: str) -> SensitivityRecord:
     """Vary the chosen elements of ``slot`` of ``record``'s design on the grid.
 
     The grid's rows vary ``elements[0]``, its columns ``elements[1]`` (or
@@ -118,7 +119,7 @@ def _sensitivity_case(ctx: Context, case: str, record: dict, slot: str, index: s
     grid = np.array(grids[index])
     default = record["default"][index]
     worst = float(grid.max())
-    optimum = float(record[index])
+    optimum = float(index_value(record, index))
     where = np.unravel_index(int(grid.argmax()), shape)
     varied = {element: axis_factors[i] for i, element in enumerate(axes) if element is not None}
     return {
@@ -156,7 +157,7 @@ def _sensitivity_case(ctx: Context, case: str, record: dict, slot: str, index: s
     }
 
 
-def run_sensitivity(ctx: Context, dependency: Dependency) -> list[dict]:
+def run_sensitivity(ctx: Context, dependency: Dependency) -> list[SensitivityRecord]:
     """The ``sensitivity`` study's records (see the module docstring).
 
     Parameters
@@ -171,7 +172,7 @@ def run_sensitivity(ctx: Context, dependency: Dependency) -> list[dict]:
     Returns
     -------
     list of dict
-        One :class:`~iwmlib.studies.records.SensitivityRecord` per case (strut-J1, strut-J3, G-Jm, Y-Jm).
+        One :class:`~iwmlib.studies.schema.SensitivityRecord` per case (strut-J1, strut-J3, G-Jm, Y-Jm).
     """
     every = dependency("all")
     bushes = dependency("bushes")
@@ -185,7 +186,7 @@ def run_sensitivity(ctx: Context, dependency: Dependency) -> list[dict]:
     return records
 
 
-def summarise_sensitivity(records: Sequence[Mapping]) -> list[dict]:
+def summarise_sensitivity(records: Sequence[SensitivityRecord]) -> list[dict]:
     """The worst case of each sensitivity grid.
 
     Parameters

@@ -15,19 +15,20 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from ..cache import atomic_write_json, cache_key, read_json, to_jsonable
-from .records import RECORD_SCHEMA
+from .schema import RECORD_SCHEMA, AnyRecord, from_json, to_json
 
 __all__ = ["RunInfo", "run_key", "run_path", "write_run", "read_run", "list_runs"]
 
 
 def run_key(inputs: Mapping[str, Any]) -> str:
-    """Key of a run: hash of its inputs and :data:`~iwmlib.studies.records.RECORD_SCHEMA`."""
+    """Key of a run: hash of its inputs and :data:`~iwmlib.studies.schema.RECORD_SCHEMA`."""
     return cache_key({"schema": RECORD_SCHEMA, **inputs})
 
 
@@ -61,7 +62,7 @@ def _content(study: str, inputs: Mapping[str, Any], records: Sequence[Mapping]) 
         "study": study,
         "key": run_key(inputs),
         "inputs": to_jsonable(dict(inputs)),
-        "records": to_jsonable(list(records)),
+        "records": to_json(study, records),
     }
 
 
@@ -80,12 +81,19 @@ def write_run(
         Everything that determines the records
         (:func:`iwmlib.studies.engine.run_inputs`); the key is their hash.
     records : sequence of mapping
-        The study's records (of :func:`iwmlib.studies.catalogue.run_study`).
+        The study's records (of :func:`iwmlib.studies.catalogue.run_study`),
+        each checked against the study's record type
+        (:func:`iwmlib.studies.schema.to_json`).
 
     Returns
     -------
     Path
         The run's file.
+
+    Raises
+    ------
+    ValueError
+        If a record does not conform to the study's record type (nothing is written).
     """
     content = _content(study, inputs, records)
     path = run_path(results_dir, study, content["key"])
@@ -94,8 +102,13 @@ def write_run(
     return atomic_write_json(path, content)
 
 
-def read_run(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, Any]) -> list[dict] | None:
-    """Records of the run with these inputs, or None if it is not stored (or its header does not match).
+def read_run(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, Any]) -> list[AnyRecord] | None:
+    """Records of the run with these inputs, or None if it is not stored (or does not match).
+
+    The stored header must be exactly the one of these inputs, and each
+    record must conform to the study's record type
+    (:func:`iwmlib.studies.schema.from_json`); a file whose records do not
+    is not used (a RuntimeWarning says why), so the run is computed again.
 
     Parameters
     ----------
@@ -110,7 +123,8 @@ def read_run(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, An
     Returns
     -------
     list of dict or None
-        The records, as :func:`write_run` stored them.
+        The records, as :func:`write_run` stored them (typed by the
+        study's record type).
     """
     key = run_key(inputs)
     data = read_json(run_path(results_dir, study, key))
@@ -119,7 +133,11 @@ def read_run(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, An
     expected = {"schema": RECORD_SCHEMA, "study": study, "key": key, "inputs": to_jsonable(dict(inputs))}
     if any(data.get(name) != value for name, value in json.loads(json.dumps(expected)).items()):
         return None
-    return data["records"]
+    try:
+        return from_json(study, data["records"])
+    except ValueError as exc:
+        warnings.warn(f"{run_path(results_dir, study, key)} is not used: {exc}", RuntimeWarning, stacklevel=2)
+        return None
 
 
 @dataclass(frozen=True)

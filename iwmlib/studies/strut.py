@@ -2,17 +2,18 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 
 from .common import Dependency, Study
 from .engine import Context, default_record, start_point
 from .records import GROUP_STRUT, STAGE_FULL, case_label, find_best
+from .schema import StudyRecord
 from .summary import summary_row
 
 __all__ = ["STUDY", "run_strut", "summarise_strut"]
 
 
-def run_strut(ctx: Context, dependency: Dependency) -> list[dict]:
+def run_strut(ctx: Context, dependency: Dependency) -> list[StudyRecord]:
     """The ``strut`` study's records (see the module docstring).
 
     Parameters
@@ -39,7 +40,7 @@ def run_strut(ctx: Context, dependency: Dependency) -> list[dict]:
     return ctx.run(tasks, "strut layouts")
 
 
-def summarise_strut(records: Sequence[Mapping]) -> list[dict]:
+def summarise_strut(records: Sequence[StudyRecord]) -> list[dict]:
     """The damper strut and the best strut layout, for J1 and for J3.
 
     Parameters

@@ -26,7 +26,7 @@ def summary_row(label: str, record: Mapping, paper: str | None = None, index: st
     label : str
         What the row shows (``"damper G+Y"``, ``"best bush pair"``, ...).
     record : mapping
-        A study record (:class:`~iwmlib.studies.records.StudyRecord`):
+        A study record (:class:`~iwmlib.studies.schema.StudyRecord`):
         its indices [SI], ``default``, ``improvement`` [%], ``case`` and
         ``active_constraints`` are read.
     paper : str, optional
