@@ -14,7 +14,7 @@ from typing import Any, cast
 from ..indices import evaluate
 from ..model import iwm_model
 from ..networks import BIQUADRATIC, biquadratic_absorber, layout_biquadratic
-from ..optimise import BIQUADRATIC_VARIABLES, biquadratic_at_bounds, design_from_record
+from ..optimise import BIQUADRATIC_VARIABLES, INDEX_NAMES, biquadratic_at_bounds, derived_fields, design_from_record
 from ..quantities import percent_change
 from ..synthesis import nearest_layout, realise
 from .common import Dependency, Study
@@ -42,18 +42,22 @@ def _as_biquadratic(record: Mapping, slots: Sequence[str]):
 
 
 def _rescored(record: Mapping, design, indices: Mapping[str, float]) -> dict:
-    """``record`` with another design of the same problem and its (verified) indices."""
+    """``record`` with another design of the same problem and its (verified) indices [SI].
+
+    Every index is replaced, and what follows from the indices (slacks,
+    active constraints, feasibility, percent changes) derived again
+    (:func:`~iwmlib.optimise.derived_fields`) against the record's limits.
+    """
     limits = {i: v for i, v in record["limits"].items() if v is not None}
-    slacks = {i: limit - indices[i] for i, limit in limits.items()}
-    default = record["default"]
+    derived = derived_fields(indices, record["default"], limits)
     return {
         **record,
         **design.as_record(),
-        **{i: indices[i] for i in ("J1", "J3", "Jm", "Jm_H2")},
-        "slacks": slacks,
-        "active_constraints": [i for i, s in slacks.items() if s <= 1e-4 * limits[i]],
-        "feasible": all(s >= 0.0 for s in slacks.values()),
-        "improvement": {i: percent_change(indices[i], default[i]) for i in ("J1", "J3", "Jm", "Jm_H2")},
+        **{i: indices[i] for i in INDEX_NAMES},
+        "slacks": derived["slacks"],
+        "active_constraints": derived["active_constraints"],
+        "feasible": derived["feasible"],
+        "improvement": derived["improvement"],
         "fallback": None,
     }
 

@@ -93,3 +93,20 @@ def test_passive_bound_takes_no_options(tmp_path):
     with pytest.raises(ValueError, match="study 'passive_bound' takes no options"):
         run_study("passive_bound", results_dir=tmp_path, progress=False, options={"degree": 3})
     assert not any(tmp_path.iterdir())
+
+
+def test_a_rescored_record_takes_every_index_of_its_new_design(bound):
+    """Where the converted layout optimum becomes the bound, none of the search design's indices is left behind."""
+    from iwmlib.optimise import INDEX_NAMES
+    from iwmlib.studies.passive_bound import _as_biquadratic, _rescored
+
+    _, records, _ = bound
+    record = records[0]
+    objective, slots, _ = BOUND_PROBLEMS[record["problem"]]
+    converted = _as_biquadratic(record["best_layout_design"] | {"strut": record["strut"]}, slots)
+    indices = evaluate(converted).as_dict()
+    rescored = _rescored(record, converted, indices)
+    for name in INDEX_NAMES:
+        assert rescored[name] == indices[name], name
+        assert rescored["improvement"][name] == pytest.approx(100.0 * (indices[name] / record["default"][name] - 1.0))
+    assert rescored["feasible"] == all(indices[i] <= v for i, v in record["limits"].items() if v is not None)
