@@ -16,8 +16,9 @@ non-finite floats; a bool is not a number here), ``bool``, ``None`` and
 
 from __future__ import annotations
 
+import functools
 import types
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any, Literal, NotRequired, Required, Union, get_args, get_origin, get_type_hints, is_typeddict
 
 __all__ = ["type_problems", "check_type"]
@@ -33,18 +34,29 @@ def _typeddict_problems(value: Any, hint: Any, where: str, out: list[str]) -> No
     if not isinstance(value, Mapping):
         out.append(f"{where}: expected an object ({hint.__name__}), got {type(value).__name__}")
         return
+    hints, required = _typeddict_keys(hint)
+    keys = value.keys()
+    if not required <= keys:
+        for key in sorted(required - keys):
+            out.append(f"{where}: missing key {key!r} ({hint.__name__})")
+    if not keys <= hints.keys():
+        for key in sorted(keys - hints.keys(), key=str):
+            out.append(f"{where}: unknown key {key!r} ({hint.__name__} has no such key)")
+    for key, item in value.items():
+        item_hint = hints.get(key)
+        if item_hint is not None:
+            _problems(item, item_hint, f"{where}[{key!r}]", out)
+
+
+@functools.cache
+def _typeddict_keys(hint: Any) -> tuple[dict[str, Any], frozenset[str]]:
+    """The resolved annotations of a TypedDict (``NotRequired`` unwrapped) and its required keys."""
     hints = get_type_hints(hint, include_extras=True)
     # NotRequired read from the hints too: under ``from __future__ import annotations`` Python 3.11's
     # TypedDict cannot see it in the string annotations, and counts such keys as required.
     optional = set(hint.__optional_keys__) | {k for k, h in hints.items() if get_origin(h) is NotRequired}
-    required = set(hints) - optional
-    for key in sorted(required - set(value)):
-        out.append(f"{where}: missing key {key!r} ({hint.__name__})")
-    for key in sorted(set(value) - set(hints), key=str):
-        out.append(f"{where}: unknown key {key!r} ({hint.__name__} has no such key)")
-    for key, item_hint in hints.items():
-        if key in value:
-            _problems(value[key], item_hint, f"{where}[{key!r}]", out)
+    unwrapped = {k: get_args(h)[0] if get_origin(h) in (NotRequired, Required) else h for k, h in hints.items()}
+    return unwrapped, frozenset(set(hints) - optional)
 
 
 def _problems(value: Any, hint: Any, where: str, out: list[str]) -> None:
@@ -109,6 +121,42 @@ def _scalar_problems(value: Any, hint: Any, where: str, out: list[str]) -> None:
         out.append(f"{where}: expected {getattr(hint, '__name__', hint)}, got {_shown(value)}")
 
 
+@functools.cache
+def _conforms(hint: Any) -> Callable[[Any], bool]:
+    """A fast yes/no check of ``hint`` for plain JSON data (exact types; anything else is left to :func:`_problems`)."""
+    origin, args = get_origin(hint), get_args(hint)
+    if hint is Any:
+        return lambda v: True
+    if origin in (NotRequired, Required):
+        return _conforms(args[0])
+    if is_typeddict(hint):
+        hints, required = _typeddict_keys(hint)
+        checks = {key: _conforms(item) for key, item in hints.items()}
+        return lambda v: (
+            type(v) is dict
+            and required <= v.keys() <= checks.keys()
+            and all(checks[key](item) for key, item in v.items())
+        )
+    if origin in (Union, types.UnionType):
+        options = tuple(_conforms(a) for a in args)
+        return lambda v: any(check(v) for check in options)
+    if origin is Literal:
+        return lambda v: any(type(v) is type(a) and v == a for a in args)
+    if origin is list or hint is list:
+        item = _conforms(args[0]) if args else _conforms(Any)
+        return lambda v: type(v) is list and all(map(item, v))
+    if origin is dict or hint is dict:
+        key_check, item_check = (_conforms(args[0]), _conforms(args[1])) if args else (_conforms(Any),) * 2
+        return lambda v: type(v) is dict and all(key_check(k) and item_check(x) for k, x in v.items())
+    if hint is float:
+        return lambda v: type(v) is float or type(v) is int or (type(v) is str and v in _NON_FINITE)
+    if hint is None or hint is type(None):
+        return lambda v: v is None
+    if hint in (int, str, bool):
+        return lambda v: type(v) is hint
+    return lambda v: False  # unsupported: _problems raises the TypeError
+
+
 def _shown(value: Any) -> str:
     text = repr(value)
     return f"{type(value).__name__} {text if len(text) <= 40 else text[:37] + '...'}"
@@ -149,6 +197,8 @@ def type_problems(value: Any, hint: Any, where: str = "value") -> list[str]:
     >>> type_problems({"x": "1.5", "y": 2.0}, Point, "point")
     ["point: unknown key 'y' (Point has no such key)", "point['x']: expected float, got str '1.5'"]
     """
+    if _conforms(hint)(value):  # the common case, fast; the messages only where something is wrong
+        return []
     out: list[str] = []
     _problems(value, hint, where, out)
     return out[:MAX_PROBLEMS]

@@ -97,3 +97,23 @@ def test_check_type_raises_with_every_problem():
 def test_an_unsupported_annotation_is_a_type_error():
     with pytest.raises(TypeError, match="cannot check"):
         type_problems(1, complex)
+
+
+def test_the_fast_check_agrees_with_the_detailed_one():
+    """type_problems answers the common case by a compiled yes/no check; both must agree on every kind of data."""
+    import numpy as np
+
+    from iwmlib.typecheck import _conforms, _problems
+
+    cases = [GOOD, {**GOOD, "count": True}, {**GOOD, "items": [{"value": 1.0, "extra": 0}]}, {**GOOD, "maybe": "x"}]
+    cases += [
+        {**GOOD, "kind": "c"},
+        {**GOOD, "table": {"J1": ["inf", 2]}},
+        {k: v for k, v in GOOD.items() if k != "flag"},
+    ]
+    for data in cases:
+        detailed: list[str] = []
+        _problems(data, Outer, "value", detailed)
+        assert _conforms(Outer)(data) == (not detailed), data
+    # data the fast check does not know (a numpy float, a Mapping that is not a dict) is left to the detailed one
+    assert type_problems({"value": np.float64(1.5)}, Inner) == []

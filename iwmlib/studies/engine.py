@@ -33,7 +33,7 @@ from ..optimise.space import design_from_record, start_point_from_record
 from ..optimise.verify import CROSSCHECK_RTOL, crosscheck, derived_fields, optimise
 from ..parameters import VehicleParameters
 from ..road import Road
-from ..typecheck import type_problems
+from ..typecheck import check_type, type_problems
 from .cluster import dask_backend
 from .ledger import content_digest, record_verified, verified_digest
 from .profiles import PROFILE_SETTINGS, ROBUSTNESS_SETTINGS, Profile, Stage
@@ -479,6 +479,7 @@ class Context:
                     parallel = Parallel(n_jobs=self.n_jobs, return_as="generator_unordered", max_nbytes=None)
                     results = parallel(delayed(_solve)(i, tasks[i]) for i in todo)
                 for i, record in results:
+                    check_type(record, SolvedRecord, f"the record of {self.name} task {i}")  # as read back
                     path = self.cache.put(keys[i], record)  # the parent writes: workers need no shared file system
                     _VERIFIED[keys[i]] = self.verified[keys[i]] = content_digest(path.read_bytes())
                     records[i] = record
