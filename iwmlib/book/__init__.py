@@ -22,6 +22,7 @@ _EXPORTS: dict[str, str] = {
     "resolve_chapters": ".chapters",
     "Run": ".run",
     "glue": ".run",
+    "glue_all": ".run",
     "setup": ".run",
     "display": "IPython.display",
 }
@@ -47,4 +48,4 @@ if TYPE_CHECKING:  # pragma: no cover
     from IPython.display import display  # noqa: F401
 
     from .chapters import CHAPTERS, Chapter, project_root, resolve_chapters  # noqa: F401
-    from .run import Run, glue, setup  # noqa: F401
+    from .run import Run, glue, glue_all, setup  # noqa: F401

@@ -45,9 +45,10 @@ import tempfile
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 __all__ = [
+    "Glue",
     "SCHEMA",
     "KINDS",
     "FIXED_RTOL",
@@ -78,6 +79,42 @@ ERROR_FLOOR = 1e-13
 #: Key of the glue output's metadata that holds the record.
 METADATA_KEY = "iwm_number"
 _SENSES = ("min", "max")
+
+
+class Glue(NamedTuple):
+    """One value a chapter glues, with what :func:`iwmlib.book.run.glue` records of it.
+
+    The tables-and-figures modules of the studies (:mod:`iwmlib.book.studies`)
+    return lists of these, and a chapter glues them all with
+    :func:`iwmlib.book.run.glue_all`.
+
+    Parameters
+    ----------
+    name : str
+        Glue name, unique on the page.
+    value : object
+        A number, text, a table or a figure.
+    unit : str
+        Unit of a number as the page shows it (``"%"``, ``"µm"``, ...).
+    kind : {"fixed", "optimum", "design", "error"}, optional
+        What the number is (see the module docstring).
+    sense : {"min", "max"}
+        Which way an ``"optimum"`` is better.
+    number : float, optional
+        The number behind a value glued as formatted text.
+
+    Examples
+    --------
+    >>> Glue("gain", -82.5, "%", "optimum")
+    Glue(name='gain', value=-82.5, unit='%', kind='optimum', sense='min', number=None)
+    """
+
+    name: str
+    value: Any
+    unit: str = ""
+    kind: str | None = None
+    sense: str = "min"
+    number: Any = None
 
 
 def _is_number(value: Any) -> bool:

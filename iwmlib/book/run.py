@@ -17,7 +17,7 @@ import dataclasses
 import math
 import os
 import warnings
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -35,12 +35,13 @@ from ..quantities import DEFAULT_KAPPA, DEFAULT_SPEED_KMH
 from ..road import Road
 from ..studies.engine import merge_warnings, one_line_warning
 from .chapters import project_root
+from .numbers import Glue
 from .parameters import COMMON_PARAMETERS, check_parameters, notebook_parameters
 from .plots import use_book_style
 from .provenance import provenance, provenance_table
 from .tables import Table
 
-__all__ = ["PROFILES", "Run", "setup", "resolve_results_dir", "glue", "check_layouts"]
+__all__ = ["PROFILES", "Run", "setup", "resolve_results_dir", "glue", "glue_all", "check_layouts"]
 
 #: Optimisation profiles a notebook accepts.
 PROFILES = studies.PROFILES
@@ -349,6 +350,12 @@ def glue(
         import matplotlib.pyplot as plt
 
         plt.close(value)
+
+
+def glue_all(glues: Iterable[Glue]) -> None:
+    """Glue each :class:`~iwmlib.book.numbers.Glue` of ``glues`` in turn (see :func:`glue`)."""
+    for item in glues:
+        glue(item.name, item.value, unit=item.unit, kind=item.kind, sense=item.sense, number=item.number)
 
 
 #: MIME prefix of a glued value that is not displayed (``myst_nb.ext.glue.GLUE_PREFIX``).

@@ -19,3 +19,16 @@ def test_relative_results_are_taken_from_the_project_root(tmp_path):
     assert resolve_results_dir("results") == project_root() / "results"
     assert resolve_results_dir(tmp_path) == tmp_path
     assert Path(resolve_results_dir("a/b")).is_absolute()
+
+
+def test_glue_all_glues_each_entry_with_its_record(monkeypatch):
+    from iwmlib.book import run as run_module
+    from iwmlib.book.numbers import Glue
+
+    calls = []
+    monkeypatch.setattr(run_module, "glue", lambda name, value, **kw: calls.append((name, value, kw)))
+    run_module.glue_all([Glue("a", 1.0, "%", "optimum"), Glue("b", "text")])
+    assert calls == [
+        ("a", 1.0, {"unit": "%", "kind": "optimum", "sense": "min", "number": None}),
+        ("b", "text", {"unit": "", "kind": None, "sense": "min", "number": None}),
+    ]
