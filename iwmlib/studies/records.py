@@ -1078,3 +1078,152 @@ def robust_shortlist_check(records: Iterable[Mapping]) -> dict:
         if draw != 0 and "best bush pair, Jm" in recs and recs["best bush pair, Jm"].get("every_pair")
     }
     return {"ranks": ranks, "worst": max(ranks.values()) if ranks else None}
+
+
+# queries of several records of one study, for the chapters' tables and figures
+
+__all__ += ["bound_records"]
+
+
+def bound_records(records: Iterable[Mapping]) -> dict[str, dict]:
+    """The record of each problem of the ``passive_bound`` study, in the order of :data:`BOUND_PROBLEMS`.
+
+    Parameters
+    ----------
+    records : iterable of dict
+        Records of the ``passive_bound`` study (:func:`iwmlib.studies.run_study`).
+
+    Returns
+    -------
+    dict
+        Problem name -> a copy of its record (:func:`bound_record`).
+
+    Raises
+    ------
+    ValueError
+        If a problem has no record.
+
+    Examples
+    --------
+    >>> recs = [{"problem": p, "group": GROUP_BOUND} for p in reversed(BOUND_PROBLEMS)]
+    >>> list(bound_records(recs)) == list(BOUND_PROBLEMS)
+    True
+    """
+    records = list(records)
+    return {name: bound_record(records, name) for name in BOUND_PROBLEMS}
+
+
+__all__ += ["robust_vehicles", "robust_headline_changes", "robust_pair_winners", "robust_drivers"]
+
+
+def robust_vehicles(records: Iterable[Mapping]) -> dict[int, dict]:
+    """One record per vehicle of the ``robustness`` study: what every record of a draw shares (its ``sample``,
+    ``eq7_consistent`` flag, ``params`` and ``default`` indices), by draw in order of appearance.
+
+    Parameters
+    ----------
+    records : iterable of dict
+        Records of the ``robustness`` study (:func:`iwmlib.studies.run_study`).
+
+    Returns
+    -------
+    dict of int to dict
+        Draw number (0: the base vehicle) -> the last of its records.
+
+    Examples
+    --------
+    >>> robust_vehicles([{"draw": 0, "x": 1}, {"draw": 1, "x": 2}, {"draw": 0, "x": 3}])
+    {0: {'draw': 0, 'x': 3}, 1: {'draw': 1, 'x': 2}}
+    """
+    return {rec["draw"]: dict(rec) for rec in records}
+
+
+def robust_headline_changes(records: Iterable[Mapping]) -> dict[str, dict[str, list[float]]]:
+    """Per headline: the change [%] of its index for each drawn vehicle, random and Eq. 7-consistent.
+
+    Parameters
+    ----------
+    records : iterable of dict
+        Records of the ``robustness`` study (:func:`iwmlib.studies.run_study`).
+
+    Returns
+    -------
+    dict
+        Headline -> ``{"all draws": [...], "Eq. 7-consistent": [...]}``: the
+        changes of the random draws and of every drawn vehicle (random or
+        not) that reproduces Eq. 7, in draw order (the base vehicle left
+        out), as :func:`iwmlib.book.plots.plot_robustness` takes them.
+    """
+    records = list(records)
+    by_draw = robust_headline_records(records)
+    out = {}
+    for dist in robust_distributions(records):
+        headline, index = dist["headline"], dist["index"]
+        mine = [recs[headline] for draw, recs in by_draw.items() if headline in recs and draw != 0]
+        out[headline] = {
+            "all draws": [rec["improvement"][index] for rec in mine if rec["sample"] == "random"],
+            "Eq. 7-consistent": [rec["improvement"][index] for rec in mine if rec["eq7_consistent"]],
+        }
+    return out
+
+
+def robust_pair_winners(records: Iterable[Mapping]) -> dict[str, dict]:
+    """Each bush pair that is the best of at least one drawn vehicle, most wins first.
+
+    Parameters
+    ----------
+    records : iterable of dict
+        Records of the ``robustness`` study (:func:`iwmlib.studies.run_study`).
+
+    Returns
+    -------
+    dict
+        Pair label (``"G=..., Y=..."``) -> ``draws`` (drawn vehicles it
+        wins), ``eq7`` (how many of them reproduce Eq. 7) and
+        ``median_change`` (median change of Jm [%] over them), in the order
+        of :func:`robust_pair_changes`'s ``winners``.
+    """
+    import numpy as np
+
+    records = list(records)
+    by_draw = robust_headline_records(records)
+    headline = "best bush pair, Jm"
+    won = [recs[headline] for draw, recs in by_draw.items() if draw != 0 and headline in recs]
+    out = {}
+    for label, count in robust_pair_changes(records, ("", ""))["winners"].items():
+        mine = [rec for rec in won if rec["case"] == label]
+        out[label] = {
+            "draws": count,
+            "eq7": sum(rec["eq7_consistent"] for rec in mine),
+            "median_change": float(np.median([rec["improvement"]["Jm"] for rec in mine])),
+        }
+    return out
+
+
+def robust_drivers(correlations: Mapping[str, Mapping[str, float]]) -> dict[str, tuple[str, float]]:
+    """Per headline: the reconstructed value with the largest rank correlation in magnitude, and that correlation.
+
+    Parameters
+    ----------
+    correlations : mapping
+        Headline -> value name -> Spearman rank correlation [-]
+        (:func:`robust_correlations`; nan where undefined).
+
+    Returns
+    -------
+    dict
+        Headline -> (name, correlation); the first name, with nan, if every
+        correlation of the headline is nan.
+
+    Examples
+    --------
+    >>> robust_drivers({"h": {"m1": 0.2, "k1": -0.7, "k31": float("nan")}})
+    {'h': ('k1', -0.7)}
+    """
+    import math
+
+    out = {}
+    for headline, row in correlations.items():
+        name = max(row, key=lambda n: abs(row[n]) if math.isfinite(row[n]) else -1.0)
+        out[headline] = (name, row[name] if math.isfinite(row[name]) else float("nan"))
+    return out

@@ -22,3 +22,56 @@ def test_the_box_plot_has_a_panel_per_headline():
         assert len([ax for ax in fig.axes if ax.get_title()]) == 1
     finally:
         plt.close(fig)
+
+
+def _vehicle(draw, sample, eq7, m1, j1):
+    return {
+        "draw": draw,
+        "sample": sample,
+        "eq7_consistent": eq7,
+        "params": {name: (m1 if name == "m1" else 1.0) for name in robustness.RECONSTRUCTED},
+        "default": {"J1": j1, "J3": 900.0, "Jm": 2.3e-6},
+        "span": 0.15,
+        "unsprung_total": "kept",
+    }
+
+
+VEHICLES = [
+    _vehicle(0, "nominal", True, 40.0, 1.5),
+    _vehicle(1, "random", False, 38.0, 1.4),
+    _vehicle(2, "random", True, 43.0, 1.6),
+    _vehicle(3, "random", False, 41.0, 1.3),
+    _vehicle(5, "eq7", True, 39.5, 1.51),
+    _vehicle(7, "eq7", True, 42.5, 1.49),
+]
+
+
+def test_the_vehicles_glued_and_tabled():
+    glued = {g.name: g.value for g in robustness.vehicle_glues(VEHICLES, 4, 140.0)}
+    assert glued["span_pct"] == 15.0 and "140 kg" in glued["total_text"]
+    assert (glued["n_random"], glued["n_random_eq7"], glued["n_extra_eq7"]) == (3, 1, 2)
+    assert glued["n_candidates"] == 7 - 3  # draws 4 to 7 of the stream after the three random ones
+    assert glued["n_vehicles"] == 6 and glued["draw_seed_used"] == 4
+    rows = robustness.vehicle_table(VEHICLES, _Base()).rows
+    assert rows[0][0].startswith("m1:") and rows[0][1:] == ["40", "38 – 43", "39.5 – 42.5"]  # by hand: min, max
+    j1 = [row for row in rows if "J_1" in row[0]][0]
+    assert j1[1:] == ["1.5", "1.3 – 1.6", "1.49 – 1.51"]
+
+
+class _Base:
+    def __getattr__(self, name):
+        return 40.0 if name == "m1" else 1.0
+
+
+def test_the_drivers_and_the_correlation_table():
+    from iwmlib.studies.records import ROBUST_HEADLINES
+
+    nan = float("nan")
+    corr = {h: {n: (-0.9 if n == "k1" else 0.1) for n in robustness.RECONSTRUCTED} for h in ROBUST_HEADLINES}
+    corr["all parameters, J3"] = {n: nan for n in robustness.RECONSTRUCTED}
+    glued = {g.name: g.value for g in robustness.driver_glues(corr)}
+    assert glued["damper_driver"] == "k1" and glued["damper_driver_rho"] == -0.9
+    assert glued["j3_driver"] == robustness.RECONSTRUCTED[0]
+    table = robustness.correlation_table(corr)
+    assert table.rows[0][1 + list(robustness.RECONSTRUCTED).index("k1")] == "−0.90"
+    assert table.rows[-1][1:] == ["–"] * len(robustness.RECONSTRUCTED)
