@@ -10,9 +10,13 @@ import numpy as np
 from ...indices import evaluate
 from ...model import Design, LumpedModel
 from ...optimise.space import design_from_record
+from ...parameters import VehicleParameters
 from ...quantities import INDICES, SLOT_SYMBOLS, SLOTS
 from ...road import Road, bump_profile, step_profile
-from ...studies.practical import CAPS, HEADLINES, best_capped, best_nonideal
+from ...studies.practical import CAPS, HEADLINES, PARASITICS, best_capped, best_nonideal
+from ...weighting import wk_gain
+from ..links import ExplorerLink
+from ..numbers import Glue
 from ..tables import Table, design_text, fmt, percent
 
 __all__ = [
@@ -29,6 +33,12 @@ __all__ = [
     "transient_table",
     "plot_transients",
     "BUILT_INERTANCE_RANGE",
+    "ride_glues",
+    "inertance_glues",
+    "cap_glues",
+    "nonideal_glues",
+    "static_tyre_load",
+    "transient_glues",
 ]
 
 #: Plain-language name of each headline.
@@ -296,3 +306,134 @@ def plot_transients(
     for ax in axes.ravel():
         ax.grid(True, alpha=0.3)
     return fig
+
+
+def ride_glues(optima: Mapping[str, Mapping], model: LumpedModel, road: Road) -> list[Glue]:
+    """What chapter 14 glues of the ride indices: the Wk weighting at 1 and 4 Hz, the default design's J1_Wk
+    [m/s²] and J2 [mm], and each headline optimum's change of J2 and J1_Wk [%].
+
+    Parameters
+    ----------
+    optima : mapping
+        Headline -> its uncapped optimum (:func:`iwmlib.studies.practical.headline_optimum`).
+    model : LumpedModel
+        The vehicle model.
+    road : Road
+        The road.
+    """
+    default = evaluate(Design(), model, road)
+    out = [
+        Glue("wk_1hz", float(wk_gain(1.0))),
+        Glue("wk_4hz", float(wk_gain(4.0))),
+        Glue("default_J1_Wk", default.J1_Wk, "m/s²"),
+        Glue("default_J2", 1e3 * cast(float, default.J2), "mm"),
+    ]
+    for h, rec in optima.items():
+        out.append(Glue(f"{h}_J2_change", rec["improvement"]["J2"], "%", "design"))
+        out.append(Glue(f"{h}_J1_Wk_change", rec["improvement"]["J1_Wk"], "%", "design"))
+    return out
+
+
+#: Text of the live-explorer link of each headline optimum.
+_LINK_TEXTS = {"Jm_bushes": "best bush pair", "Jm_all": "Jm optimum", "J1_all": "J1 optimum", "J3_all": "J3 optimum"}
+
+
+def inertance_glues(optima: Mapping[str, Mapping], upper: float) -> list[Glue]:
+    """The search's inertance bound ``upper`` [kg], and each headline optimum's largest inertance [kg] and link.
+
+    Parameters
+    ----------
+    optima : mapping
+        Headline -> its uncapped optimum (:func:`iwmlib.studies.practical.headline_optimum`).
+    upper : float
+        The optimiser's upper bound of an inertance [kg].
+    """
+    out = [Glue("b_upper", upper, "kg")]
+    for h, rec in optima.items():
+        used = inertances(rec)
+        out.append(Glue(f"{h}_b_max", max(used.values()) if used else 0.0, "kg", "design"))
+        out.append(Glue(f"{h}_explorer", ExplorerLink(rec, f"{_LINK_TEXTS[h]} in the live explorer")))
+    return out
+
+
+def cap_glues(records: Sequence[Mapping], optima: Mapping[str, Mapping]) -> list[Glue]:
+    """Each headline's uncapped change [%], and its best change [%], layouts and link under each inertance cap.
+
+    Parameters
+    ----------
+    records : sequence of dict
+        Records of the ``practical`` study.
+    optima : mapping
+        Headline -> its uncapped optimum (:func:`iwmlib.studies.practical.headline_optimum`).
+    """
+    out = []
+    for h in HEADLINES:
+        objective = HEADLINES[h][0]
+        out.append(Glue(f"{h}_uncapped", optima[h]["improvement"][objective], "%", "optimum"))
+        for cap, rec in best_capped(records, h).items():
+            out.append(Glue(f"{h}_cap_{cap:g}", rec["improvement"][objective], "%", "optimum"))
+            out.append(Glue(f"{h}_cap_{cap:g}_layouts", rec["case"], kind="design"))
+            out.append(Glue(f"{h}_cap_{cap:g}_explorer", ExplorerLink(rec)))
+    return out
+
+
+def nonideal_glues(records: Sequence[Mapping]) -> list[Glue]:
+    """The change [%] of each non-ideal record (``<headline>_<case>_<evaluated|optimised>_<capped|uncapped>``) and
+    of the best non-ideal design of each headline and parasitic case (``<headline>_<case>_survives``, 0 if none).
+
+    Parameters
+    ----------
+    records : sequence of dict
+        Records of the ``practical`` study.
+    """
+    out = []
+    for rec in records:
+        if rec.get("kind", "").startswith("nonideal"):
+            how = "capped" if rec["b_max"] else "uncapped"
+            key = f"{rec['headline']}_{rec['parasitics']['name']}_{rec['kind'].split()[1]}_{how}"
+            out.append(Glue(key, rec["improvement"][rec["objective"]], "%", "design"))
+    for h in HEADLINES:
+        for case in PARASITICS:
+            survivor = best_nonideal(records, h, case)
+            value = survivor["improvement"][HEADLINES[h][0]] if survivor else 0.0
+            out.append(Glue(f"{h}_{case}_survives", value, "%", "optimum"))
+    return out
+
+
+def static_tyre_load(vehicle: VehicleParameters) -> float:
+    """The quarter vehicle's weight on the tyre [N]: (m2 + the unsprung masses) g, g = 9.81 m/s².
+
+    Examples
+    --------
+    >>> from iwmlib.parameters import VehicleParameters
+    >>> v = VehicleParameters()
+    >>> static_tyre_load(v) == (v.m2 + v.unsprung_mass) * 9.81
+    True
+    """
+    return (vehicle.m2 + vehicle.unsprung_mass) * 9.81
+
+
+def transient_glues(peaks: Mapping, vehicle: VehicleParameters, step_height: float) -> list[Glue]:
+    """Each peak of :func:`transient_peaks` (``peak_<event>_<design>_<output>``), the quarter vehicle's static
+    tyre load [kN] and the tyre spring's load change [kN] on a step of ``step_height`` [m].
+
+    Parameters
+    ----------
+    peaks : mapping
+        The peaks of :func:`transient_peaks`.
+    vehicle : VehicleParameters
+        The vehicle.
+    step_height : float
+        Height of the step [m].
+    """
+    out = [
+        Glue(f"peak_{event}_{key}_{name}", value, kind="fixed" if key == "default" else "design")
+        for event, by in peaks.items()
+        for key, p in by.items()
+        for name, value in p.items()
+    ]
+    static_load = static_tyre_load(vehicle)
+    return out + [
+        Glue("static_load", static_load / 1e3, "kN"),
+        Glue("step_tyre", vehicle.k1 * abs(step_height) / 1e3, "kN"),
+    ]
