@@ -54,6 +54,7 @@ __all__ = [
     "plot_pareto_fronts",
     "plot_bound_admittances",
     "plot_robustness",
+    "plot_simulated_psds",
 ]
 
 
@@ -582,6 +583,54 @@ def design_label(record_or_design) -> str:
 
 # --------------------------------------------------------------------------
 # time histories and PSDs (Figure 4 and the road-simulation chapter)
+
+
+def plot_simulated_psds(
+    responses: Mapping[str, Response],
+    designs: Mapping[str, Design],
+    model: LumpedModel,
+    road,
+    output: str,
+    fs: float,
+    skip: float = 2.0,
+    f_grid=None,
+    f_range: tuple[float, float] = (0.2, 200.0),
+):
+    """:func:`plot_response_comparison` with the PSDs: Welch estimates of the simulated ``output`` against the
+    analytic PSDs of its designs, with confidence bands (:func:`iwmlib.spectra.psd_comparison`).
+
+    Parameters
+    ----------
+    responses : mapping of str to :class:`iwmlib.simulate.Response`
+        Legend label to response (all to the same road profile).
+    designs : mapping of str to Design
+        The design behind each response (same labels).
+    model : LumpedModel
+        The vehicle model.
+    road : Road
+        Speed [m/s] and roughness [m^3/cycle] of the simulated road.
+    output : {"gap", "acceleration", "tyre_force"}
+        The output shown.
+    fs : float
+        Sample rate of the simulation [Hz].
+    skip : float
+        Start-up transient left out of the estimates [s].
+    f_grid : array_like, optional
+        Frequencies of the analytic curves [Hz] (see :func:`iwmlib.spectra.psd_comparison`).
+    f_range : (float, float)
+        Frequency span shown [Hz].
+    """
+    from ..spectra import psd_comparison
+
+    psds = psd_comparison(responses, designs, model, road, output, fs, skip=skip, f_grid=f_grid)
+    return plot_response_comparison(
+        responses,
+        output,
+        psd_estimates=psds["estimates"],
+        psd_analytic=psds["analytic"],
+        psd_bands=psds["bands"],
+        f_range=f_range,
+    )
 
 
 def plot_response_comparison(

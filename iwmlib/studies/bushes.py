@@ -77,3 +77,38 @@ def summarise_bushes(records: Sequence[Mapping]) -> list[dict]:
 
 #: The study's entry of :data:`~iwmlib.studies.catalogue.CATALOGUE`.
 STUDY = Study("bushes", run_bushes, summarise_bushes, "bushes for Jm (Sec. 3.1, Tables 2-3)")
+
+
+__all__ += ["bush_optima"]
+
+
+def bush_optima(records: Sequence[Mapping]) -> dict[str, dict]:
+    """The optima of the ``bushes`` study that chapter 2 reports (Tables 2 and 3).
+
+    Parameters
+    ----------
+    records : sequence of dict
+        Records of the ``bushes`` study (:func:`iwmlib.studies.run_study`).
+
+    Returns
+    -------
+    dict
+        ``damper_g``, ``damper_y``, ``damper_both``: the best damper at the
+        stator bush G, at the rotor bush Y, at both (:func:`best_damper`);
+        ``single_g``, ``single_y``: the best inerter-integrated bush at G
+        alone, at Y alone (:func:`best_single`); ``pair``: the best pair of
+        bush layouts (:func:`best_pair`).
+
+    Raises
+    ------
+    ValueError
+        If one of them has no feasible record.
+    """
+    return {
+        "damper_g": best_damper(records, ["stator_bush"]),
+        "damper_y": best_damper(records, ["rotor_bush"]),
+        "damper_both": best_damper(records, ["stator_bush", "rotor_bush"]),
+        "single_g": best_single(records, "stator_bush"),
+        "single_y": best_single(records, "rotor_bush"),
+        "pair": best_pair(records),
+    }

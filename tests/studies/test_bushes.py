@@ -30,3 +30,16 @@ def test_bushes_summary_rows(quick):
     assert [row["label"] for row in rows] == labels
     assert rows[-1]["value"] == best(records["bushes"], objective="Jm")["Jm"]
     assert summarise_bushes([]) == []
+
+
+def test_bush_optima_against_a_direct_search(quick):
+    from iwmlib.studies.bushes import bush_optima
+
+    _, records = quick
+    recs = records["bushes"]
+    optima = bush_optima(recs)
+    feasible = [r for r in recs if r["feasible"]]
+    assert optima["pair"]["Jm"] == min(r["Jm"] for r in feasible if r["group"] == "pair")
+    dampers = [r for r in feasible if r["group"] == "damper"]
+    assert optima["damper_both"]["Jm"] == min(r["Jm"] for r in dampers if r["case"] == "G=I-1, Y=I-1")
+    assert optima["damper_g"]["case"] == "G=I-1" and optima["single_y"]["case"].startswith("Y=")
