@@ -31,10 +31,14 @@ from ..networks import (
     symbols,
 )
 from ..quantities import INDICES, percent_change
-from ..road import Road
+from ..road import Road, RoadProfile
+from .numbers import Glue
 from .tables import Table, fmt
 
 __all__ = [
+    "device_glues",
+    "road_record_glues",
+    "gap_band_glues",
     "symbolic_admittance",
     "layout_admittances",
     "admittance_markdown",
@@ -223,3 +227,98 @@ def plot_positive_real(curves: Mapping[str, tuple[Sequence[float], Sequence[floa
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8.5)
     return fig
+
+
+def device_glues(flywheel_mass: float, flywheel_radius: float, screw_lead: float) -> list[Glue]:
+    """What chapter 0 glues of a built inerter: the flywheel [kg, m] and its inertia [kg cm²], the inertance [kg] of
+    a ball screw of lead ``screw_lead`` [m] and of a rack and pinion (20 mm pinion, 4:1 gears), and the ratio of the
+    ball screw's inertance to the flywheel's mass [-].
+
+    Parameters
+    ----------
+    flywheel_mass : float
+        Mass of the disc flywheel [kg].
+    flywheel_radius : float
+        Its radius [m].
+    screw_lead : float
+        Travel of the nut per turn of the screw [m].
+
+    Examples
+    --------
+    >>> glued = {g.name: g.value for g in device_glues(0.5, 0.05, 0.005)}
+    >>> round(glued["b_screw"], 1), round(glued["b_ratio"])
+    (987.0, 1974)
+    """
+    from ..devices import ballscrew_inertance, disc_inertia, rack_pinion_inertance
+
+    J = disc_inertia(flywheel_mass, flywheel_radius)
+    b_screw = ballscrew_inertance(J, screw_lead)
+    return [
+        Glue("flywheel_mass", flywheel_mass, "kg"),
+        Glue("flywheel_radius", flywheel_radius, "m"),
+        Glue("screw_lead", screw_lead, "m"),
+        Glue("flywheel_J", J * 1e4, "kg cm²"),
+        Glue("b_screw", b_screw, "kg"),
+        Glue("b_rack", rack_pinion_inertance(J, 0.02, 4.0), "kg"),
+        Glue("b_ratio", b_screw / flywheel_mass),
+    ]
+
+
+def road_record_glues(profile: RoadProfile, model: LumpedModel, road: Road, duration: float) -> list[Glue]:
+    """The default design simulated on a random road against its H2 norms: the record's length [s], its RMS body
+    acceleration [m/s²] against J1, the differences [%] for J1 and J3, the standard error [%] of the RMS of a record
+    that long, and the figure of the running RMS (``fig_running_rms``).
+
+    Parameters
+    ----------
+    profile : RoadProfile
+        The simulated road (:func:`iwmlib.road.random_road` of ``road``, ``duration`` long).
+    model : LumpedModel
+        The vehicle model.
+    road : Road
+        The road the profile was drawn from (speed [m/s], roughness [m³/cycle]).
+    duration : float
+        Length of the record [s].
+    """
+    from ..simulate import simulate
+    from ..spectra import rms_relative_standard_error
+
+    response = simulate(Design(), model, profile, initial_state="stationary")
+    index = evaluate(Design(), model, road)
+    sigma_1s = rms_relative_standard_error(Design(), model, road, 1.0)
+    measured = response.rms()
+    figure = plot_running_rms(
+        response.t + 1 / profile.fs, response.acceleration, index.J1, sigma_1s["acceleration"],
+        "body acceleration", "m/s²",
+    )  # fmt: skip
+    return [
+        Glue("duration_used", duration, "s"),
+        Glue("sim_J1", measured["acceleration"], "m/s²", "design"),
+        Glue("index_J1", index.J1, "m/s²"),
+        Glue("sim_J1_diff", 100 * (measured["acceleration"] / index.J1 - 1), "%", "design"),
+        Glue("sim_J1_sigma", 100 * sigma_1s["acceleration"] / duration**0.5, "%"),
+        Glue("sim_J3_diff", 100 * (measured["tyre_force"] / index.J3 - 1), "%", "design"),
+        Glue("fig_running_rms", figure),
+    ]
+
+
+def gap_band_glues(designs: Mapping[str, Design], model: LumpedModel, road: Road) -> list[Glue]:
+    """The share [%] of the gap's mean square above 25 Hz of the default design and of the example inerter design,
+    and the default design's RMS within 0-25 Hz over its Jm [-] (:func:`gap_band_shares`).
+
+    Parameters
+    ----------
+    designs : mapping
+        ``"default design"`` and ``"example inerter design"`` -> Design.
+    model : LumpedModel
+        The vehicle model.
+    road : Road
+        The road.
+    """
+    shares = {label: gap_band_shares(d, model, road) for label, d in designs.items()}
+    default = shares["default design"]
+    return [
+        Glue("default_above", 100 * default["above"], "%"),
+        Glue("example_above", 100 * shares["example inerter design"]["above"], "%", "design"),
+        Glue("band_ratio", default["band_rms"] / default["Jm"]),
+    ]
