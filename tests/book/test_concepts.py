@@ -60,7 +60,7 @@ def test_the_road_record_and_the_gap_band_glues():
 
     model, road = iwm.iwm_model(), iwm.Road.from_kmh(60.0, 5e-7)
     glued = {
-        g.name: g for g in road_record_glues(random_road(road, duration=20.0, fs=500.0, seed=2), model, road, 20.0)
+        g.name: g for g in road_record_glues(random_road(road, duration=20.0, fs=2000.0, seed=2), model, road, 20.0)
     }
     plt.close(glued["fig_running_rms"].value)
     index = iwm.evaluate(iwm.Design(), model, road)

@@ -24,7 +24,7 @@ def test_the_designs_are_checked():
 def test_the_rms_table_against_the_indices():
     model, road = iwm.iwm_model(), iwm.Road.from_kmh(60.0, 5e-7)
     designs = {"default dampers": iwm.Design()}
-    profile = random_road(road, duration=8.0, fs=500.0, seed=3)
+    profile = random_road(road, duration=8.0, fs=2000.0, seed=3)
     responses = {label: simulate(d, model, profile) for label, d in designs.items()}
     rows = page.rms_table(designs, responses, model, road, 8.0, skip=1.0).rows
     names = [OUTPUTS[key].label for key in ("acceleration", "tyre_force", "deflection", "gap")]
