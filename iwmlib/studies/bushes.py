@@ -82,7 +82,7 @@ STUDY = Study("bushes", run_bushes, summarise_bushes, "bushes for Jm (Sec. 3.1, 
 __all__ += ["bush_optima"]
 
 
-def bush_optima(records: Sequence[Mapping]) -> dict[str, dict]:
+def bush_optima(records: Sequence[dict]) -> dict[str, dict]:
     """The optima of the ``bushes`` study that chapter 2 reports (Tables 2 and 3).
 
     Parameters

@@ -1085,7 +1085,7 @@ def robust_shortlist_check(records: Iterable[Mapping]) -> dict:
 __all__ += ["bound_records"]
 
 
-def bound_records(records: Iterable[Mapping]) -> dict[str, dict]:
+def bound_records(records: Iterable[dict]) -> dict[str, dict]:
     """The record of each problem of the ``passive_bound`` study, in the order of :data:`BOUND_PROBLEMS`.
 
     Parameters
