@@ -39,7 +39,6 @@ __all__ = [
     "design_text",
     "results_table",
     "method_comparison_table",
-    "robustness_table",
 ]
 
 #: Text and colour of each provenance tag.
@@ -401,48 +400,6 @@ def results_table(
     return Table(header, rows, caption, note, align)
 
 
-def fullband_table(optima: Sequence[Mapping], caption: str = "", note: str = "") -> Table:
-    """Optima of the ``fullband`` chapter (:func:`iwmlib.studies.records.fullband_optima`): Jm and Jm_H2 side by side.
-
-    Columns: problem, design, optimised absorbers, J1 [m/s²], J3 [N], Jm and
-    Jm_H2 [µm] with their change against the default, active constraints.
-    """
-    header = [
-        "problem",
-        "design",
-        "optimised absorbers",
-        "$J_1$ [m/s²]",
-        "$J_3$ [N]",
-        "$J_m$ [µm]",
-        "$J_{m,H_2}$ [µm]",
-        "active constraints",
-    ]
-    rows = []
-    for item in optima:
-        rec = item["record"]
-        gap = [f"{fmt(INDICES[i].display(rec[i]))} ({percent(rec['improvement'][i])})" for i in ("Jm", "Jm_H2")]
-        active = ", ".join(f"${INDICES[a].tex}$" for a in rec.get("active_constraints") or []) or "none"
-        rows.append([item["problem"], item["design"], design_text(rec), fmt(rec["J1"]), fmt(rec["J3"]), *gap, active])
-    return Table(header, rows, caption, note, "lllrrrrl")
-
-
-def knee_table(records: Sequence[Mapping], caption: str = "", note: str = "") -> Table:
-    """The knee design of each front of the ``pareto`` study: its two indices, their changes, the design."""
-    header = ["design set", "front", "held", "knee: minimised index", "knee: constrained index", "design"]
-    rows = []
-    for rec in records:
-        if not rec.get("knee"):
-            continue
-        x, y, held = rec["minimised"], rec["epsilon_index"], rec["held"]
-        cells = [
-            f"${INDICES[i].tex}$ = {fmt(INDICES[i].display(rec[i]))} {INDICES[i].display_unit} "
-            f"({percent(rec['improvement'][i])})"
-            for i in (x, y)
-        ]
-        rows.append([rec["design_set"], rec["front"], f"${INDICES[held].tex}$", *cells, design_text(rec)])
-    return Table(header, rows, caption, note, "llllll")
-
-
 def method_comparison_table(reports: Mapping[str, Mapping], caption: str = "", note: str = "") -> Table:
     """The headline optimum and the wall time of every study, by optimiser.
 
@@ -544,59 +501,3 @@ def parameter_rows(vehicle: VehicleParameters, overridden: Iterable[str] = ()) -
         )
     )
     return rows
-
-
-# --------------------------------------------------------------------------
-# the ``robustness`` chapter (beyond the paper)
-
-
-def _spread_text(dist: Mapping) -> str:
-    """``−85.3 % [−86.1, −84.2] (−88.0 … −80.1), n = 50`` of a robustness distribution, or "–" if empty."""
-    if not dist.get("n"):
-        return "– (no draw)"
-    core = f"{dist['median']:+.1f} % [{dist['q1']:+.1f}, {dist['q3']:+.1f}] ({dist['min']:+.1f} … {dist['max']:+.1f})"
-    return f"{core}, n = {dist['n']}".replace("-", "−")
-
-
-def robustness_table(
-    distributions: Sequence[Mapping],
-    base: Mapping[str, float | None],
-    paper: Mapping[str, float | None],
-    caption: str = "",
-    note: str = "",
-) -> Table:
-    """The headline changes of the ``robustness`` study: base vehicle, all draws, Eq. 7-consistent draws, paper.
-
-    Parameters
-    ----------
-    distributions : sequence of dict
-        :func:`iwmlib.studies.records.robust_distributions`.
-    base : mapping of str to float or None
-        Headline -> change [%] of the base vehicle in its own full study (``bushes``, ``all``).
-    paper : mapping of str to float or None
-        Headline -> the paper's change [%] (None: not shown).
-    """
-    header = [
-        "headline",
-        "index",
-        "base vehicle, its study",
-        "base vehicle, this protocol",
-        "all draws: median [quartiles] (range)",
-        "Eq. 7-consistent draws",
-        "paper",
-    ]
-    rows = []
-    for dist in distributions:
-        headline = dist["headline"]
-        rows.append(
-            [
-                headline,
-                f"${INDICES[dist['index']].tex}$",
-                percent(base.get(headline)),
-                percent(dist["nominal"]),
-                _spread_text(dist["random"]),
-                _spread_text(dist["eq7"]),
-                percent(paper.get(headline)),
-            ]
-        )
-    return Table(header, rows, caption, note, "llrrrrr")

@@ -1,4 +1,4 @@
-"""Figures of the ``pareto`` study (chapter 11): the fronts.
+"""Figures and tables of the ``pareto`` study (chapter 11): the fronts and their knees.
 
 Re-exported by :mod:`iwmlib.book.plots` (``plots.plot_pareto_fronts``).
 """
@@ -8,8 +8,9 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from ...quantities import INDICES
+from ..tables import Table, design_text, fmt, percent
 
-__all__ = ["plot_pareto_fronts"]
+__all__ = ["plot_pareto_fronts", "knee_table"]
 
 
 def plot_pareto_fronts(
@@ -93,3 +94,20 @@ def plot_pareto_fronts(
             ax.legend(fontsize=6.5)
     fig.tight_layout()
     return fig
+
+
+def knee_table(records: Sequence[Mapping], caption: str = "", note: str = "") -> Table:
+    """The knee design of each front of the ``pareto`` study: its two indices, their changes, the design."""
+    header = ["design set", "front", "held", "knee: minimised index", "knee: constrained index", "design"]
+    rows = []
+    for rec in records:
+        if not rec.get("knee"):
+            continue
+        x, y, held = rec["minimised"], rec["epsilon_index"], rec["held"]
+        cells = [
+            f"${INDICES[i].tex}$ = {fmt(INDICES[i].display(rec[i]))} {INDICES[i].display_unit} "
+            f"({percent(rec['improvement'][i])})"
+            for i in (x, y)
+        ]
+        rows.append([rec["design_set"], rec["front"], f"${INDICES[held].tex}$", *cells, design_text(rec)])
+    return Table(header, rows, caption, note, "llllll")

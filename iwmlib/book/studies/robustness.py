@@ -28,6 +28,7 @@ from ..tables import Table, percent
 
 __all__ = [
     "plot_robustness",
+    "robustness_table",
     "HEADLINE_KEYS",
     "vehicle_glues",
     "vehicle_table",
@@ -352,3 +353,55 @@ def plot_robustness(
             ax.legend(fontsize=7)
     fig.tight_layout()
     return fig
+
+
+def _spread_text(dist: Mapping) -> str:
+    """``−85.3 % [−86.1, −84.2] (−88.0 … −80.1), n = 50`` of a robustness distribution, or "–" if empty."""
+    if not dist.get("n"):
+        return "– (no draw)"
+    core = f"{dist['median']:+.1f} % [{dist['q1']:+.1f}, {dist['q3']:+.1f}] ({dist['min']:+.1f} … {dist['max']:+.1f})"
+    return f"{core}, n = {dist['n']}".replace("-", "−")
+
+
+def robustness_table(
+    distributions: Sequence[Mapping],
+    base: Mapping[str, float | None],
+    paper: Mapping[str, float | None],
+    caption: str = "",
+    note: str = "",
+) -> Table:
+    """The headline changes of the ``robustness`` study: base vehicle, all draws, Eq. 7-consistent draws, paper.
+
+    Parameters
+    ----------
+    distributions : sequence of dict
+        :func:`iwmlib.studies.records.robust_distributions`.
+    base : mapping of str to float or None
+        Headline -> change [%] of the base vehicle in its own full study (``bushes``, ``all``).
+    paper : mapping of str to float or None
+        Headline -> the paper's change [%] (None: not shown).
+    """
+    header = [
+        "headline",
+        "index",
+        "base vehicle, its study",
+        "base vehicle, this protocol",
+        "all draws: median [quartiles] (range)",
+        "Eq. 7-consistent draws",
+        "paper",
+    ]
+    rows = []
+    for dist in distributions:
+        headline = dist["headline"]
+        rows.append(
+            [
+                headline,
+                f"${INDICES[dist['index']].tex}$",
+                percent(base.get(headline)),
+                percent(dist["nominal"]),
+                _spread_text(dist["random"]),
+                _spread_text(dist["eq7"]),
+                percent(paper.get(headline)),
+            ]
+        )
+    return Table(header, rows, caption, note, "llrrrrr")

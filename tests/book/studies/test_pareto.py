@@ -22,3 +22,27 @@ def test_the_figure_draws_from_the_quick_studys_records(quick):
         assert len([ax for ax in fig.axes if ax.get_title()]) == 2 * len(PARETO_FRONTS)  # the panels (not colour bars)
     finally:
         plt.close(fig)
+
+
+def test_the_knee_table_has_one_row_per_knee():
+    from iwmlib.book.studies.pareto import knee_table
+
+    base = {
+        "strut": {"layout": "III-4", "k": 2.7e4, "c": 2400.0, "b": 230.0},
+        "stator_bush": {"layout": "I-1", "c": 1000.0},
+        "rotor_bush": {"layout": "I-1", "c": 1000.0},
+        "variables": ["strut.k", "strut.c", "strut.b"],
+        "minimised": "J1",
+        "epsilon_index": "Jm",
+        "held": "J3",
+        "design_set": "strut",
+        "front": "J1-Jm",
+        "J1": 1.2,
+        "Jm": 3e-6,
+        "improvement": {"J1": -18.6, "Jm": 32.5},
+    }
+    records = [{**base, "knee": False}, {**base, "knee": True}, {**base, "knee": False, "J1": 1.3}]
+    table = knee_table(records)
+    assert len(table.rows) == 1
+    assert table.rows[0][:3] == ["strut", "J1-Jm", "$J_3$"]
+    assert "−18.6" in table.rows[0][3] or "-18.6" in table.rows[0][3]

@@ -75,3 +75,13 @@ def test_the_drivers_and_the_correlation_table():
     table = robustness.correlation_table(corr)
     assert table.rows[0][1 + list(robustness.RECONSTRUCTED).index("k1")] == "−0.90"
     assert table.rows[-1][1:] == ["–"] * len(robustness.RECONSTRUCTED)
+
+
+def test_the_headline_table_states_each_spread_with_true_minus_signs():
+    dist = {"n": 3, "median": -85.3, "q1": -86.1, "q3": -84.2, "min": -88.0, "max": -80.1}
+    distributions = [{"headline": "damper bushes, Jm", "index": "Jm", "nominal": -82.5, "random": dist, "eq7": {}}]
+    table = robustness.robustness_table(distributions, {"damper bushes, Jm": -82.4}, {"damper bushes, Jm": None})
+    (row,) = table.rows
+    assert row[4] == "−85.3 % [−86.1, −84.2] (−88.0 … −80.1), n = 3"
+    assert row[5] == "– (no draw)"
+    assert "-" not in row[4]
