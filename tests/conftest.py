@@ -78,12 +78,6 @@ def quick_studies(tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
-def quick(quick_studies):
-    """Every study, quick profile, run once into a temporary results directory (shared by the session)."""
-    return quick_studies
-
-
-@pytest.fixture(scope="session")
 def built_book():
     """``_build/html`` of the book the browser tests read.
 

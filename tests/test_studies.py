@@ -23,8 +23,8 @@ from iwmlib.studies import (
 QUICK = PROFILE_SETTINGS["quick"]
 
 
-def test_every_study_writes_its_records(quick):
-    results, records = quick
+def test_every_study_writes_its_records(quick_studies):
+    results, records = quick_studies
     assert STUDIES == (
         "bushes",
         "jm_all",
@@ -50,8 +50,8 @@ def test_every_study_writes_its_records(quick):
     assert (results / "cache").is_dir()
 
 
-def test_optimisation_records_are_feasible_and_complete(quick):
-    _, records = quick
+def test_optimisation_records_are_feasible_and_complete(quick_studies):
+    _, records = quick_studies
     for name in ("bushes", "jm_all", "strut", "relaxation", "all", "fullband"):  # pareto: see test_pareto_study
         for rec in records[name]:
             assert rec["feasible"] and all(s >= 0 for s in rec["slacks"].values()), rec["case"]
@@ -60,8 +60,8 @@ def test_optimisation_records_are_feasible_and_complete(quick):
             assert {"case", "group", "stage", "key", "J1", "J3", "Jm", "Jm_H2", "relaxation"} <= set(rec)
 
 
-def test_later_studies_start_from_earlier_optima(quick):
-    _, records = quick
+def test_later_studies_start_from_earlier_optima(quick_studies):
+    _, records = quick_studies
     pair = min((r for r in records["bushes"] if r["group"] == "pair"), key=lambda r: r["Jm"])
     assert best(records["jm_all"], objective="Jm")["Jm"] <= pair["Jm"]
     for objective in ("J1", "J3"):
@@ -117,8 +117,8 @@ def test_study_without_options_refuses_them(tmp_path):
         run_study("strut", results_dir=tmp_path, progress=False, options={"span": 0.1})
 
 
-def test_cached_study_is_not_recomputed(quick, monkeypatch):
-    results, records = quick
+def test_cached_study_is_not_recomputed(quick_studies, monkeypatch):
+    results, records = quick_studies
 
     def fail(*args, **kwargs):
         raise AssertionError("a cached optimisation was recomputed")
@@ -127,8 +127,8 @@ def test_cached_study_is_not_recomputed(quick, monkeypatch):
     assert quick_run("all", results) == records["all"]  # also re-reads bushes and strut
 
 
-def test_interrupted_study_resumes(quick, tmp_path, monkeypatch):
-    _, records = quick
+def test_interrupted_study_resumes(quick_studies, tmp_path, monkeypatch):
+    _, records = quick_studies
     real = engine.optimise
     calls = []
 
@@ -155,17 +155,17 @@ def test_interrupted_study_resumes(quick, tmp_path, monkeypatch):
     assert without_times(resumed) == without_times(records["strut"])
 
 
-def test_parallel_run_matches_serial(quick, tmp_path):
-    _, records = quick
+def test_parallel_run_matches_serial(quick_studies, tmp_path):
+    _, records = quick_studies
     assert without_times(quick_run("strut", tmp_path, n_jobs=2)) == without_times(records["strut"])
 
 
-def test_other_inputs_are_other_cache_entries(quick, tmp_path):
+def test_other_inputs_are_other_cache_entries(quick_studies, tmp_path):
     from iwmlib import VehicleParameters
 
     recs = quick_run("strut", tmp_path, layouts=("I-1",), params=VehicleParameters(m2=400.0), seed=1)
     assert all(rec["params"]["m2"] == 400.0 and rec["seed"] == 1 for rec in recs)
-    assert {rec["key"] for rec in recs}.isdisjoint({rec["key"] for rec in quick[1]["strut"]})
+    assert {rec["key"] for rec in recs}.isdisjoint({rec["key"] for rec in quick_studies[1]["strut"]})
 
 
 @pytest.mark.parametrize(
@@ -194,8 +194,8 @@ def test_load_study_errors(tmp_path):
         load_study("strut", results_dir=tmp_path)
 
 
-def test_best(quick):
-    _, records = quick
+def test_best(quick_studies):
+    _, records = quick_studies
     strut = records["strut"]
     with pytest.raises(ValueError, match="pass objective="):
         best(strut)
@@ -209,8 +209,8 @@ def test_best(quick):
     assert design_from_record(j1).strut.name == j1["strut"]["layout"]
 
 
-def test_summaries(quick):
-    _, records = quick
+def test_summaries(quick_studies):
+    _, records = quick_studies
     for name in STUDIES:
         rows = summarise(name, records[name])
         assert rows and all(

@@ -8,8 +8,8 @@ from iwmlib.studies.all import summarise_all
 QUICK = PROFILE_SETTINGS["quick"]
 
 
-def test_all_study_screens_every_combination(quick):
-    _, records = quick
+def test_all_study_screens_every_combination(quick_studies):
+    _, records = quick_studies
     recs = records["all"]
     for objective in ("J1", "J3"):
         screen = [r for r in recs if r["objective"] == objective and r["stage"] == "screen"]
@@ -20,8 +20,8 @@ def test_all_study_screens_every_combination(quick):
         assert refine[0]["case"] == top["case"] and refine[0][objective] <= top[objective]
 
 
-def test_all_summary_is_the_best_design_for_j1_and_j3(quick):
-    _, records = quick
+def test_all_summary_is_the_best_design_for_j1_and_j3(quick_studies):
+    _, records = quick_studies
     rows = summarise_all(records["all"])
     assert [row["label"] for row in rows] == ["all parameters, J1", "all parameters, J3"]
     for row, objective in zip(rows, ("J1", "J3")):

@@ -9,8 +9,8 @@ from iwmlib.studies.bushes import summarise_bushes
 QUICK = PROFILE_SETTINGS["quick"]
 
 
-def test_bushes_study(quick):
-    _, records = quick
+def test_bushes_study(quick_studies):
+    _, records = quick_studies
     recs = records["bushes"]
     both = best(recs, objective="Jm", where={"case": "G=I-1, Y=I-1"})
     assert round(both["improvement"]["Jm"], 1) == -82.5 and both["active_constraints"] == ["J1"]
@@ -23,8 +23,8 @@ def test_bushes_study(quick):
     assert best(recs, objective="Jm")["Jm"] < both["Jm"]
 
 
-def test_bushes_summary_rows(quick):
-    _, records = quick
+def test_bushes_summary_rows(quick_studies):
+    _, records = quick_studies
     rows = summarise_bushes(records["bushes"])
     labels = ["damper G", "damper Y", "damper G+Y", "best inerter G", "best inerter Y", "best bush pair"]
     assert [row["label"] for row in rows] == labels
@@ -32,10 +32,10 @@ def test_bushes_summary_rows(quick):
     assert summarise_bushes([]) == []
 
 
-def test_bush_optima_against_a_direct_search(quick):
+def test_bush_optima_against_a_direct_search(quick_studies):
     from iwmlib.studies.bushes import bush_optima
 
-    _, records = quick
+    _, records = quick_studies
     recs = records["bushes"]
     optima = bush_optima(recs)
     feasible = [r for r in recs if r["feasible"]]

@@ -9,8 +9,8 @@ from iwmlib.studies.records import FULLBAND_H2_HELD, FULLBAND_MIN_H2
 QUICK = PROFILE_SETTINGS["quick"]
 
 
-def test_fullband_study(quick):
-    _, records = quick
+def test_fullband_study(quick_studies):
+    _, records = quick_studies
     recs = records["fullband"]
     default = recs[0]["default"]
     by_problem = {name: [r for r in recs if r["problem"] == name] for name in (FULLBAND_MIN_H2, FULLBAND_H2_HELD)}
@@ -37,11 +37,11 @@ def test_fullband_study(quick):
     assert held["Jm"] < default["Jm"]
 
 
-def test_jm_h2_check_agrees_with_the_record(quick):
+def test_jm_h2_check_agrees_with_the_record(quick_studies):
     from iwmlib.parameters import VehicleParameters
     from iwmlib.road import Road
 
-    _, records = quick
+    _, records = quick_studies
     rec = records["fullband"][0]
     check = jm_h2_check(rec, VehicleParameters(), Road())
     assert check == rec["Jm_H2_check"] and check["ok"]

@@ -8,8 +8,8 @@ from iwmlib.studies.jm_all import summarise_jm_all
 from iwmlib.studies.records import GROUP_PAIR, best_by_pair, pair_rank_group
 
 
-def test_every_strut_layout_with_the_three_best_bush_pairs(quick):
-    _, records = quick
+def test_every_strut_layout_with_the_three_best_bush_pairs(quick_studies):
+    _, records = quick_studies
     recs = records["jm_all"]
     pairs = sorted(best_by_pair(records["bushes"], GROUP_PAIR).values(), key=lambda rec: rec["Jm"])[:3]
     assert len(recs) == len(pairs) * len(LAYOUTS)
@@ -21,8 +21,8 @@ def test_every_strut_layout_with_the_three_best_bush_pairs(quick):
             assert rec["rotor_bush"]["layout"] == pair["rotor_bush"]["layout"]
 
 
-def test_jm_all_summary_and_options(quick, tmp_path):
-    _, records = quick
+def test_jm_all_summary_and_options(quick_studies, tmp_path):
+    _, records = quick_studies
     (row,) = summarise_jm_all(records["jm_all"])
     assert row["index"] == "Jm" and row["value"] == best(records["jm_all"], objective="Jm")["Jm"]
     assert summarise_jm_all([]) == []

@@ -26,8 +26,8 @@ def front_hi(records, x, y):
     return next(r for r in records if r["end"] == x)[y]
 
 
-def test_pareto_study(quick):
-    _, records = quick
+def test_pareto_study(quick_studies):
+    _, records = quick_studies
     recs = records["pareto"]
     for design_set in ("all parameters", "strut"):
         for front, (x, y, held) in PARETO_FRONTS.items():

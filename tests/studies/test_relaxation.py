@@ -6,8 +6,8 @@ from iwmlib.studies.relaxation import summarise_relaxation
 QUICK = PROFILE_SETTINGS["quick"]
 
 
-def test_relaxation_summary_follows_the_rising_limit(quick):
-    _, records = quick
+def test_relaxation_summary_follows_the_rising_limit(quick_studies):
+    _, records = quick_studies
     rows = summarise_relaxation(records["relaxation"])
     rising = sorted(QUICK.relaxations, key=lambda r: float("inf") if r is None else r)
     labels = [f"{o}, Jm limit {'removed' if r is None else f'{100 * r:.0f} %'}" for o in ("J1", "J3") for r in rising]

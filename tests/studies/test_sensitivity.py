@@ -24,8 +24,8 @@ def _check_grid(rec, span, grid_points):
     assert set(rec["element_factors"]) == set(rec["elements"]) == set(rec["worst_factors"])
 
 
-def test_sensitivity_grids(quick):
-    _, records = quick
+def test_sensitivity_grids(quick_studies):
+    _, records = quick_studies
     recs = records["sensitivity"]
     assert [r["case"] for r in recs] == ["strut-J1", "strut-J3", "G-Jm", "Y-Jm"]
     for rec in recs:
@@ -35,8 +35,8 @@ def test_sensitivity_grids(quick):
     assert recs[0]["strut"] == source["strut"] and recs[0]["optimum"] == source["J1"]
 
 
-def test_sensitivity_of_other_elements_and_span(quick):
-    results, records = quick
+def test_sensitivity_of_other_elements_and_span(quick_studies):
+    results, records = quick_studies
     recs = quick_run("sensitivity", results, options={"elements": ["k", "c"], "span": 0.5, "grid": 3})
     for rec, old in zip(recs, records["sensitivity"]):
         assert rec["elements"] == ["k", "c"] and rec["optimum"] == old["optimum"]

@@ -9,8 +9,8 @@ from iwmlib.studies.bushes import bush_optima
 
 
 @pytest.fixture(scope="module")
-def optima(quick):
-    _, records = quick
+def optima(quick_studies):
+    _, records = quick_studies
     return bush_optima(records["bushes"])
 
 

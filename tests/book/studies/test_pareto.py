@@ -15,8 +15,8 @@ def test_plots_re_exports_it():
     assert plots.plot_pareto_fronts is pareto.plot_pareto_fronts
 
 
-def test_the_figure_draws_from_the_quick_studys_records(quick):
-    _, records = quick
+def test_the_figure_draws_from_the_quick_studys_records(quick_studies):
+    _, records = quick_studies
     fig = pareto.plot_pareto_fronts(records["pareto"], PARETO_FRONTS, [PARETO_ALL, PARETO_STRUT])
     try:
         assert len([ax for ax in fig.axes if ax.get_title()]) == 2 * len(PARETO_FRONTS)  # the panels (not colour bars)

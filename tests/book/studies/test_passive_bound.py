@@ -15,8 +15,8 @@ def test_plots_re_exports_it():
     assert plots.plot_bound_admittances is passive_bound.plot_bound_admittances
 
 
-def test_the_figure_draws_from_the_quick_studys_records(quick):
-    _, records = quick
+def test_the_figure_draws_from_the_quick_studys_records(quick_studies):
+    _, records = quick_studies
     fig = passive_bound.plot_bound_admittances(records["passive_bound"])
     try:
         assert len([ax for ax in fig.axes if ax.get_title()]) == sum(
@@ -26,10 +26,10 @@ def test_the_figure_draws_from_the_quick_studys_records(quick):
         plt.close(fig)
 
 
-def test_the_glues_and_tables_of_each_bound(quick):
+def test_the_glues_and_tables_of_each_bound(quick_studies):
     from iwmlib.studies.records import BOUND_PROBLEMS, bound_records
 
-    _, records = quick
+    _, records = quick_studies
     bounds = bound_records(records["passive_bound"])
     glued = {g.name: g for g in passive_bound.bound_glues(bounds)}
     assert len(glued) == 12 * len(BOUND_PROBLEMS) + 6  # every name once

@@ -15,8 +15,8 @@ def test_plots_re_exports_it():
     assert plots.sensitivity_panels is sensitivity.sensitivity_panels
 
 
-def test_the_figure_draws_from_the_quick_studys_records(quick):
-    _, records = quick
+def test_the_figure_draws_from_the_quick_studys_records(quick_studies):
+    _, records = quick_studies
     fig = sensitivity.sensitivity_panels({rec["case"]: rec for rec in records["sensitivity"]}, ["strut-J1", "strut-J3"])
     try:
         assert len([ax for ax in fig.axes if ax.get_title()]) == 2  # the panels (not colour bars)
