@@ -15,17 +15,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import urlsplit
 
+from iwmlib.book.pdf import CHROMIUM_FLAGS
+
 #: Debian's Chromium.
 CHROMIUM = os.environ.get("IWM_CHROMIUM", "/usr/bin/chromium")
-#: Flags for a quiet headless Chromium as root on a machine without network.
-CHROMIUM_ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
+#: Flags for a quiet headless Chromium as root on a machine without network (the PDF printer's own).
+CHROMIUM_ARGS = list(CHROMIUM_FLAGS)
 _LOCAL_SCHEMES = {"file", "data", "blob", "about", "chrome-error"}
 _LOCAL_HOSTS = {"localhost", "127.0.0.1", "::1", "[::1]"}
 

@@ -21,11 +21,20 @@ import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-__all__ = ["PDF_PATH", "build_pdf", "chromium_executable", "main", "missing_chapters", "print_to_pdf"]
+__all__ = ["PDF_PATH", "CHROMIUM_FLAGS", "build_pdf", "chromium_executable", "main", "missing_chapters", "print_to_pdf"]
 
 #: Where the PDF is written, relative to the book directory.
 PDF_PATH = "_build/pdf/book.pdf"
 _CHROMIUM_CANDIDATES = ("/usr/bin/chromium", "chromium", "chromium-browser")
+#: Flags of a quiet headless Chromium run as root on a machine without network (the PDF and the browser tests).
+CHROMIUM_FLAGS: tuple[str, ...] = (
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+)
 
 
 def chromium_executable() -> str | None:
@@ -58,12 +67,7 @@ def print_to_pdf(
     command = [
         chromium,
         "--headless",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-        "--no-first-run",
+        *CHROMIUM_FLAGS,
         f"--user-data-dir={profile}",
         f"--virtual-time-budget={budget_ms}",
         "--run-all-compositor-stages-before-draw",
