@@ -1,6 +1,7 @@
-"""Figures and tables of the ``pareto`` study (chapter 11): the fronts and their knees.
+"""Figures and tables of the ``pareto`` study (chapter 11): the fronts and their knees, and what the chapter glues
+of them.
 
-Re-exported by :mod:`iwmlib.book.plots` (``plots.plot_pareto_fronts``).
+The figure is re-exported by :mod:`iwmlib.book.plots` (``plots.plot_pareto_fronts``).
 """
 
 from __future__ import annotations
@@ -8,9 +9,15 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 
 from ...quantities import INDICES
+from ...studies.records import PARETO_ALL, PARETO_FRONTS, PARETO_STRUT, best, pareto_front
+from ..links import ExplorerLink
+from ..numbers import Glue
 from ..tables import Table, design_text, fmt, percent
 
-__all__ = ["plot_pareto_fronts", "knee_table"]
+__all__ = ["plot_pareto_fronts", "knee_table", "front_optima", "front_glues"]
+
+#: The design sets of the fronts and their short names in the glue names.
+DESIGN_SETS = {PARETO_ALL: "all", PARETO_STRUT: "strut"}
 
 
 def plot_pareto_fronts(
@@ -111,3 +118,51 @@ def knee_table(records: Sequence[Mapping], caption: str = "", note: str = "") ->
         ]
         rows.append([rec["design_set"], rec["front"], f"${INDICES[held].tex}$", *cells, design_text(rec)])
     return Table(header, rows, caption, note, "llllll")
+
+
+def front_optima(every: Sequence[Mapping], strut: Sequence[Mapping]) -> dict[str, list[tuple[str, Mapping]]]:
+    """The single-objective optima the fronts' figure marks: the J1 and J3 optima of every parameter (chapter 6)
+    and of the strut alone (chapter 4), design set -> (label, record) pairs.
+
+    Parameters
+    ----------
+    every, strut : sequence of dict
+        The records of the ``all`` and ``strut`` studies.
+    """
+    return {
+        PARETO_ALL: [(f"{i} optimum (Ch. 6)", best(every, objective=i)) for i in ("J1", "J3")],
+        PARETO_STRUT: [(f"{i} optimum (Ch. 4)", best(strut, objective=i)) for i in ("J1", "J3")],
+    }
+
+
+def front_glues(records: Sequence[Mapping]) -> list[Glue]:
+    """What chapter 11 glues of each front (``<set>_<front>_...``, e.g. ``all_J1_Jm_n``): its size, the best change
+    [%] of each index at its two ends and the other index's change there, its knee (link and both changes [%]);
+    then the smallest and largest front size.
+
+    Parameters
+    ----------
+    records : sequence of dict
+        The records of the ``pareto`` study.
+    """
+    glues, sizes = [], []
+    for design_set, short in DESIGN_SETS.items():
+        for front, (x, y, _) in PARETO_FRONTS.items():
+            top = pareto_front(records, front, design_set)
+            sizes.append(len(top))
+            key = f"{short}_{front.replace('-', '_')}"
+            at_knee = next(r for r in top if r["knee"])
+            glues += [
+                Glue(f"{key}_n", len(top), kind="design"),
+                Glue(f"{key}_x_best", top[0]["improvement"][x], "%", "optimum"),
+                Glue(f"{key}_y_best", top[-1]["improvement"][y], "%", "optimum"),
+                Glue(f"{key}_y_at_x_best", top[0]["improvement"][y], "%", "design"),
+                Glue(f"{key}_x_at_y_best", top[-1]["improvement"][x], "%", "design"),
+                Glue(f"{key}_knee_explorer", ExplorerLink(at_knee)),
+                Glue(f"{key}_knee_x", at_knee["improvement"][x], "%", "design"),
+                Glue(f"{key}_knee_y", at_knee["improvement"][y], "%", "design"),
+            ]
+    return glues + [
+        Glue("front_min_size", min(sizes), kind="design"),
+        Glue("front_max_size", max(sizes), kind="design"),
+    ]

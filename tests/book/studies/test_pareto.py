@@ -46,3 +46,22 @@ def test_the_knee_table_has_one_row_per_knee():
     assert len(table.rows) == 1
     assert table.rows[0][:3] == ["strut", "J1-Jm", "$J_3$"]
     assert "−18.6" in table.rows[0][3] or "-18.6" in table.rows[0][3]
+
+
+def test_the_glues_of_each_front(quick):
+    from iwmlib.studies.records import pareto_front
+
+    _, records = quick
+    glued = {g.name: g for g in pareto.front_glues(records["pareto"])}
+    assert len(glued) == 2 * len(PARETO_FRONTS) * 8 + 2
+    top = pareto_front(records["pareto"], "J1-Jm", PARETO_ALL)
+    assert glued["all_J1_Jm_n"].value == len(top)
+    assert glued["all_J1_Jm_x_best"].value == min(r["improvement"]["J1"] for r in top)  # the J1 end of the front
+    assert glued["all_J1_Jm_y_best"].value == min(r["improvement"]["Jm"] for r in top)  # the Jm end
+    sizes = [len(pareto_front(records["pareto"], f, s)) for s in (PARETO_ALL, PARETO_STRUT) for f in PARETO_FRONTS]
+    assert (glued["front_min_size"].value, glued["front_max_size"].value) == (min(sizes), max(sizes))
+    optima = pareto.front_optima(records["all"], records["strut"])
+    assert [label for label, _ in optima[PARETO_STRUT]] == ["J1 optimum (Ch. 4)", "J3 optimum (Ch. 4)"]
+    assert optima[PARETO_ALL][0][1]["J1"] == min(
+        r["J1"] for r in records["all"] if r["objective"] == "J1" and r["feasible"]
+    )
