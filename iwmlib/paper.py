@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
-__all__ = ["PAPER_RESULTS", "PAPER_DEFAULT", "round_significant", "matches_benchmark"]
+__all__ = ["PAPER_RESULTS", "PAPER_DEFAULT", "round_significant", "matches_benchmark", "benchmark_windows"]
 
 #: Benchmark indices of the default design, Eq. 7 (printed to 4 significant figures).
 PAPER_DEFAULT: dict[str, float] = {"J1": 1.473, "J3": 928.5, "Jm": 2.265e-6}
@@ -175,3 +175,40 @@ def matches_benchmark(indices: Mapping[str, float], digits: int = 2) -> bool:
         math.isclose(round_significant(indices[name], digits), round_significant(value, digits), rel_tol=1e-9)
         for name, value in PAPER_DEFAULT.items()
     )
+
+
+def benchmark_windows(digits: int = 2) -> dict[str, tuple[float, float]]:
+    """The interval of each Eq. 7 index [SI] whose values round to the paper's at ``digits`` significant digits.
+
+    A value rounds to the printed one, rounded, when it lies within half a unit of its last kept digit:
+    at two digits J1 = 1.473 m/s^2 reads 1.5, for 1.45 <= J1 < 1.55. Below a rounded power of ten the
+    unit is that of the decade below (1.0 at two digits: from 0.995 to 1.05). Which side an exact half
+    rounds to is left open.
+
+    Parameters
+    ----------
+    digits : int
+        Significant digits kept (positive).
+
+    Returns
+    -------
+    dict of str to (float, float)
+        ``"J1"`` [m/s^2], ``"J3"`` [N], ``"Jm"`` [m] -> (lower, upper) end of its interval.
+
+    Examples
+    --------
+    >>> benchmark_windows()["J3"]
+    (925.0, 935.0)
+    >>> low, high = benchmark_windows()["J1"]
+    >>> inside = {"J1": 0.999 * high, "J3": 928.5, "Jm": 2.265e-6}
+    >>> matches_benchmark(inside), matches_benchmark({**inside, "J1": 1.001 * high})
+    (True, False)
+    """
+    windows = {}
+    for name, printed in PAPER_DEFAULT.items():
+        rounded = round_significant(printed, digits)
+        exponent = math.floor(math.log10(rounded))
+        half = 0.5 * 10 ** (exponent - digits + 1)
+        below = half / 10 if math.isclose(rounded, 10.0**exponent, rel_tol=1e-12) else half
+        windows[name] = (rounded - below, rounded + half)
+    return windows
