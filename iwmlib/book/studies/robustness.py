@@ -6,14 +6,20 @@ The figure is re-exported by :mod:`iwmlib.book.plots` (``plots.plot_robustness``
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
 from ...parameters import PARAMETER_DESCRIPTIONS, RECONSTRUCTED, VehicleParameters
 from ...quantities import INDICES
+from ...studies.profiles import ROBUSTNESS_SETTINGS
 from ...studies.records import (
+    BUSHES,
     ROBUST_HEADLINES,
+    best,
+    best_damper,
+    best_pair,
     robust_drivers,
     robust_headline_records,
     robust_pair_changes,
@@ -29,6 +35,9 @@ from ..tables import Table, percent
 __all__ = [
     "plot_robustness",
     "robustness_table",
+    "study_options",
+    "headline_bases",
+    "headline_table",
     "HEADLINE_KEYS",
     "vehicle_glues",
     "vehicle_table",
@@ -131,7 +140,69 @@ def vehicle_table(records: Sequence[Mapping], vehicle: VehicleParameters) -> Tab
     )
 
 
-def protocol_glues(records: Sequence[Mapping], settings, base_records: Mapping[str, Mapping]) -> list[Glue]:
+def study_options(
+    vehicles: int | None, consistent: int | None, span: float, draw_seed: int, unsprung_total: str
+) -> dict[str, Any]:
+    """The options of the ``robustness`` study a chapter's parameters give: those not None (None: the profile's).
+
+    Parameters
+    ----------
+    vehicles : int or None
+        Random draws of the vehicle.
+    consistent : int or None
+        Further draws kept because they reproduce Eq. 7.
+    span : float
+        Half-width of the log-uniform factors of the reconstructed values [-] (0.15: ±15 %).
+    draw_seed : int
+        Seed of the vehicle draws.
+    unsprung_total : {"kept", "free"}
+        Whether the total unsprung mass is rescaled to the stated one or varies.
+
+    Examples
+    --------
+    >>> study_options(None, 12, 0.15, 0, "kept")
+    {'consistent': 12, 'span': 0.15, 'draw_seed': 0, 'unsprung_total': 'kept'}
+    """
+    options = {
+        "vehicles": vehicles,
+        "consistent": consistent,
+        "span": span,
+        "draw_seed": draw_seed,
+        "unsprung_total": unsprung_total,
+    }
+    return {key: value for key, value in options.items() if value is not None}
+
+
+def headline_bases(
+    bushes: Sequence[Mapping], every: Sequence[Mapping], paper: Callable[[str], float | None]
+) -> tuple[dict[str, Mapping], dict[str, float], dict[str, float | None]]:
+    """The base vehicle's headline optima in their own studies (chapters 2 and 6), their changes [%] and the
+    paper's.
+
+    Parameters
+    ----------
+    bushes, every : sequence of dict
+        The records of the ``bushes`` and ``all`` studies.
+    paper : callable
+        Paper result name -> its change [%] or None (:meth:`iwmlib.book.run.Run.paper`).
+
+    Returns
+    -------
+    records, changes, paper_changes : dict
+        Headline (of :data:`~iwmlib.studies.records.ROBUST_HEADLINES`) -> its optimum, its change [%] of the
+        headline's index, the paper's change [%].
+    """
+    records = {
+        "damper bushes, Jm": best_damper(bushes, BUSHES),
+        "best bush pair, Jm": best_pair(bushes),
+        "all parameters, J1": best(every, objective="J1"),
+        "all parameters, J3": best(every, objective="J3"),
+    }
+    changes = {h: rec["improvement"][ROBUST_HEADLINES[h][1]] for h, rec in records.items()}
+    return records, changes, {h: paper(ROBUST_HEADLINES[h][0]) for h in ROBUST_HEADLINES}
+
+
+def protocol_glues(records: Sequence[Mapping], profile: str, base_records: Mapping[str, Mapping]) -> list[Glue]:
     """What chapter 13 glues of the study's protocol: the pairs screened, the profile's settings, the shortlist
     check, the base vehicle's layouts and how many optimisations fell back to the default design.
 
@@ -139,11 +210,12 @@ def protocol_glues(records: Sequence[Mapping], settings, base_records: Mapping[s
     ----------
     records : sequence of dict
         Records of the ``robustness`` study.
-    settings : RobustnessSettings
-        The profile's settings (:data:`iwmlib.studies.profiles.ROBUSTNESS_SETTINGS`).
+    profile : {"quick", "full"}
+        The profile whose settings the study ran with (:data:`iwmlib.studies.profiles.ROBUSTNESS_SETTINGS`).
     base_records : mapping
         Headline -> the base vehicle's optimum in its own study.
     """
+    settings = ROBUSTNESS_SETTINGS[profile]
     b = settings.all_refine_budget
     worst = robust_shortlist_check(records)["worst"]
     by_draw = robust_headline_records(records)
@@ -405,3 +477,30 @@ def robustness_table(
             ]
         )
     return Table(header, rows, caption, note, "llrrrrr")
+
+
+def headline_table(
+    distributions: Sequence[Mapping],
+    base: Mapping[str, float | None],
+    paper: Mapping[str, float | None],
+    paper_note: str = "",
+) -> Table:
+    """Table 13.2 of chapter 13: :func:`robustness_table` with the chapter's caption and note.
+
+    Parameters
+    ----------
+    distributions : sequence of dict
+        :func:`iwmlib.studies.records.robust_distributions`.
+    base : mapping of str to float or None
+        Headline -> change [%] of the base vehicle in its own full study (``bushes``, ``all``).
+    paper : mapping of str to float or None
+        Headline -> the paper's change [%] (None: not shown).
+    paper_note : str
+        Whether the paper's values apply (:attr:`iwmlib.book.run.Run.paper_note`), the note's first sentence.
+    """
+    note = (
+        paper_note + " Changes against each vehicle's own default design, J1, J3 (and Jm where not minimised) "
+        "held at that vehicle's default values. Median [quartiles] (range) over the draws."
+    )
+    caption = "Table 13.2. Headline changes: the base vehicle and the drawn vehicles"
+    return robustness_table(distributions, base, paper, caption=caption, note=note)

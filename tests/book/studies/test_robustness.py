@@ -85,3 +85,41 @@ def test_the_headline_table_states_each_spread_with_true_minus_signs():
     assert row[4] == "−85.3 % [−86.1, −84.2] (−88.0 … −80.1), n = 3"
     assert row[5] == "– (no draw)"
     assert "-" not in row[4]
+
+
+def test_the_options_given_and_the_base_vehicles_headlines(quick):
+    from iwmlib.paper import PAPER_RESULTS
+
+    assert robustness.study_options(3, None, 0.1, 1, "free") == {
+        "vehicles": 3,
+        "span": 0.1,
+        "draw_seed": 1,
+        "unsprung_total": "free",
+    }
+    _, records = quick
+    base_records, base, paper = robustness.headline_bases(
+        records["bushes"], records["all"], lambda name: PAPER_RESULTS[name]["change_percent"]
+    )
+    assert list(base_records) == list(robustness.HEADLINE_KEYS)
+    pair = min((r for r in records["bushes"] if r["group"] == "pair" and r["feasible"]), key=lambda r: r["Jm"])
+    assert base_records["best bush pair, Jm"]["Jm"] == pair["Jm"]  # a second, direct search
+    assert base["best bush pair, Jm"] == pair["improvement"]["Jm"]
+    j3 = min(r["J3"] for r in records["all"] if r["objective"] == "J3" and r["feasible"])
+    assert base_records["all parameters, J3"]["J3"] == j3
+    assert paper["damper bushes, Jm"] == -82.5
+
+
+def test_the_protocol_glues_read_the_profiles_settings(quick):
+    from iwmlib.studies.profiles import ROBUSTNESS_SETTINGS
+
+    _, records = quick
+    base_records, _, _ = robustness.headline_bases(records["bushes"], records["all"], lambda name: None)
+    glued = {g.name: g.value for g in robustness.protocol_glues(records["robustness"], "quick", base_records)}
+    assert glued["n_refined"] == ROBUSTNESS_SETTINGS["quick"].refine_pairs
+    assert glued["n_records"] == len(records["robustness"])
+    assert glued["j1_layouts"] == base_records["all parameters, J1"]["case"]
+
+
+def test_table_13_2_has_the_chapters_caption_and_note():
+    table = robustness.headline_table([], {}, {}, "Quick profile.")
+    assert table.caption.startswith("Table 13.2.") and table.note.startswith("Quick profile. Changes against")
