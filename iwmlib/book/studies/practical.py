@@ -9,11 +9,12 @@ import numpy as np
 
 from ...indices import evaluate
 from ...model import Design, LumpedModel
+from ...optimise import Bounds
 from ...optimise.space import design_from_record
 from ...parameters import VehicleParameters
 from ...quantities import INDICES, SLOT_SYMBOLS, SLOTS
 from ...road import Road, bump_profile, step_profile
-from ...studies.practical import CAPS, HEADLINES, PARASITICS, best_capped, best_nonideal
+from ...studies.practical import CAPS, HEADLINES, PARASITICS, best_capped, best_nonideal, headline_optimum
 from ...weighting import wk_gain
 from ..links import ExplorerLink
 from ..numbers import Glue
@@ -21,6 +22,12 @@ from ..tables import Table, design_text, fmt, percent
 
 __all__ = [
     "HEADLINE_LABELS",
+    "NONIDEAL_CAPTION",
+    "NONIDEAL_NOTE",
+    "headline_optima",
+    "inertance_upper",
+    "transient_peak_table",
+    "cap_gain_table",
     "ride_table",
     "road_events",
     "transient_designs",
@@ -51,6 +58,32 @@ HEADLINE_LABELS: dict[str, str] = {
 #: Inertances [kg] of inerters built for vehicle suspensions: of the order of 1e2 to 1e3 kg (the reviews of
 #: Smith 2020 and Wagg 2021), drawn as a band beside the caps.
 BUILT_INERTANCE_RANGE: tuple[float, float] = (1e2, 1e3)
+#: Caption and note of the table of non-ideal inerters (:func:`nonideal_table`).
+NONIDEAL_CAPTION = "The headlines with non-ideal inerters (parasitic series stiffness $k_p$ and parallel damping $c_p$)"
+NONIDEAL_NOTE = (
+    "Re-evaluated: the ideal design with each inerter replaced by (inerter ‖ $c_p$) – $k_p$, against the same limits; "
+    "re-optimised: the same layouts searched again with the parasitic elements fixed; best design found: the best "
+    "of these, of the non-ideal designs of headlines with the same objective on fewer locations, and of plain "
+    "dampers (which have no inerter to be non-ideal). The two parasitic cases are representative, not the "
+    "measured values of one device."
+)
+
+
+def headline_optima(sources: Mapping[str, list]) -> dict[str, Mapping]:
+    """Each headline's uncapped optimum in its own study, headline -> record (the chapters' headline numbers).
+
+    Parameters
+    ----------
+    sources : mapping
+        Records of the ``bushes``, ``jm_all`` and ``all`` studies, by study name
+        (:func:`iwmlib.studies.practical.headline_optimum`).
+    """
+    return {headline: headline_optimum(sources, headline) for headline in HEADLINES}
+
+
+def inertance_upper() -> float:
+    """The optimiser's upper bound of an inertance [kg] (:class:`iwmlib.optimise.Bounds`), the largest cap."""
+    return float(Bounds().b[1])
 
 
 def ride_table(optima: Mapping[str, Mapping], model: LumpedModel, road: Road, caption: str = "") -> Table:
@@ -188,8 +221,16 @@ def plot_cap_gains(records: Sequence[Mapping], optima: Mapping[str, Mapping], up
     return fig
 
 
-def nonideal_table(records: Sequence[Mapping], caption: str = "", note: str = "") -> Table:
-    """Per headline and parasitic case: the ideal design re-evaluated, and re-optimised with non-ideal inerters."""
+def nonideal_table(records: Sequence[Mapping], caption: str = NONIDEAL_CAPTION, note: str = NONIDEAL_NOTE) -> Table:
+    """Per headline and parasitic case: the ideal design re-evaluated, and re-optimised with non-ideal inerters.
+
+    Parameters
+    ----------
+    records : sequence of dict
+        Records of the ``practical`` study.
+    caption, note : str
+        The table's caption and note (default: the chapter's).
+    """
     rows = []
     for headline in HEADLINES:
         objective = HEADLINES[headline][0]
@@ -437,3 +478,45 @@ def transient_glues(peaks: Mapping, vehicle: VehicleParameters, step_height: flo
         Glue("static_load", static_load / 1e3, "kN"),
         Glue("step_tyre", vehicle.k1 * abs(step_height) / 1e3, "kN"),
     ]
+
+
+def transient_peak_table(
+    peaks: Mapping, designs: Mapping, events: Mapping, speed_kmh: float, vehicle: VehicleParameters
+) -> Table:
+    """:func:`transient_table` with the chapter's caption (the speed) and note (the static tyre load [kN]).
+
+    Parameters
+    ----------
+    peaks : mapping
+        Event -> design -> its peaks (:func:`transient_peaks`).
+    designs : mapping
+        Design key -> (label, design) (:func:`transient_designs`).
+    events : mapping
+        Event key -> (label, profile) (:func:`road_events`).
+    speed_kmh : float
+        Vehicle speed [km/h].
+    vehicle : VehicleParameters
+        The vehicle (its static tyre load, :func:`static_tyre_load`).
+    """
+    note = (
+        "Linear model: the tyre never leaves the road, so a tyre load change larger than the static load "
+        f"({static_tyre_load(vehicle) / 1e3:.2f} kN for this quarter vehicle) means a real tyre would lift off."
+    )
+    return transient_table(peaks, designs, events, f"Peaks on a bump and a step at {speed_kmh:g} km/h", note)
+
+
+def cap_gain_table(records: Sequence[Mapping], optima: Mapping[str, Mapping], paper_note: str = "") -> Table:
+    """:func:`cap_table` with the chapter's caption and note.
+
+    Parameters
+    ----------
+    records : sequence of dict
+        Records of the ``practical`` study.
+    optima : mapping
+        Headline -> its uncapped optimum (:func:`headline_optima`).
+    paper_note : str
+        Whether the paper's values apply (:attr:`iwmlib.book.run.Run.paper_note`), the note's first sentence.
+    """
+    caption = "The gain of each headline under each inertance cap ($J_2$ held at its default)"
+    note = paper_note + " The first column is the headline of its chapter, without the cap and without $J_2$ held."
+    return cap_table(records, optima, caption, note)

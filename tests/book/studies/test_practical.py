@@ -72,3 +72,41 @@ def test_the_glues_of_the_caps_and_of_the_nonideal_records():
     rec = {"strut": {"layout": "III-4", "b": 250.0}, "stator_bush": {"layout": "I-1"}}
     glued = {g.name: g.value for g in inertance_glues({"J1_all": rec}, 1e5)}
     assert glued["b_upper"] == 1e5 and glued["J1_all_b_max"] == 250.0
+
+
+def test_the_headline_optima_and_the_inertance_bound(quick):
+    from iwmlib.book.studies.practical import headline_optima, inertance_upper
+    from iwmlib.optimise import Bounds
+    from iwmlib.studies.practical import HEADLINES
+
+    _, records = quick
+    optima = headline_optima({name: records[name] for name in ("bushes", "jm_all", "all")})
+    assert list(optima) == list(HEADLINES)
+    j1 = min(r["J1"] for r in records["all"] if r["objective"] == "J1" and r["feasible"])
+    assert optima["J1_all"]["J1"] == j1  # a second, direct search of the all study
+    assert inertance_upper() == Bounds().b[1] and isinstance(inertance_upper(), float)
+
+
+def test_the_tables_with_the_chapters_captions_and_notes():
+    from iwmlib.book.studies.practical import (
+        NONIDEAL_CAPTION,
+        cap_gain_table,
+        nonideal_table,
+        transient_peak_table,
+    )
+    from iwmlib.model import Design
+    from iwmlib.parameters import VehicleParameters
+    from iwmlib.studies.practical import CAPS
+
+    assert (
+        nonideal_table([]).caption == NONIDEAL_CAPTION and "measured values of one device." in nonideal_table([]).note
+    )
+    optimum = {"improvement": {"Jm": -90.0, "J1": -20.0, "J3": -9.0}}
+    table = cap_gain_table([], dict.fromkeys(("Jm_bushes", "Jm_all", "J1_all", "J3_all"), optimum), "Quick.")
+    assert table.note.startswith("Quick. The first column") and len(table.header) == 2 + len(CAPS)
+    peaks = {"bump": {"default": {"acceleration": 1.0, "tyre_force": 2.0, "gap": 3e-6, "deflection": 4e-3}}}
+    events = {"bump": ("half-sine bump", None)}
+    v = VehicleParameters()
+    table = transient_peak_table(peaks, {"default": ("default", Design())}, events, 60.0, v)
+    assert table.caption == "Peaks on a bump and a step at 60 km/h" and table.rows[0][4] == "3.000"  # gap [µm]
+    assert f"({(v.m2 + v.m1 + v.m31 + v.m32 + v.m33) * 9.81 / 1e3:.2f} kN" in table.note
