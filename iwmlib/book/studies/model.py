@@ -1,21 +1,36 @@
-"""Tables of the model chapter (chapter 1): Table 1, the Eq. 7 benchmark and the three models compared.
+"""Tables of the model chapter (chapter 1): Table 1, the Eq. 7 benchmark, the three models compared (with their
+frequency responses) and the optimisers' recorded comparison.
 
 Chapter 1 runs no study: its tables are those of the model and its default design.
 """
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterable, Mapping
 
+import numpy as np
+
 from ...indices import Indices
-from ...model import LumpedModel, iwm_model, quarter_car_model, three_mass_model
+from ...model import Design, LumpedModel, iwm_model, quarter_car_model, three_mass_model
 from ...paper import PAPER_DEFAULT
 from ...parameters import VehicleParameters
 from ...quantities import INDICES
+from ..measurements import method_reports, report_note
 from ..numbers import Glue
-from ..tables import Row, Table, comparison_table, fmt, parameter_rows, sci
+from ..plots import frequency_responses
+from ..tables import Row, Table, comparison_table, fmt, method_comparison_table, parameter_rows, sci
 
-__all__ = ["table1", "eq7_table", "benchmark_glues", "three_models", "model_table", "model_glues"]
+__all__ = [
+    "table1",
+    "eq7_table",
+    "benchmark_glues",
+    "three_models",
+    "model_table",
+    "model_glues",
+    "model_responses",
+    "method_table",
+]
 
 
 def table1(vehicle: VehicleParameters, overridden: Iterable[str] = ()) -> Table:
@@ -162,3 +177,31 @@ def model_glues(indices: Mapping[str, Indices]) -> list[Glue]:
         Glue("ratio_Jm", three / five),
         Glue("qc_J1", indices["(a) quarter car"].J1, "m/s²"),
     ]
+
+
+def model_responses(models: Mapping[str, LumpedModel], f_hz=None) -> dict[str, dict[str, np.ndarray]]:
+    """The gains of each model with the default design (:func:`iwmlib.book.plots.frequency_responses`).
+
+    Parameters
+    ----------
+    models : mapping
+        Title -> model (:func:`three_models`).
+    f_hz : array_like, optional
+        Frequencies [Hz]; default 700 points from 0.1 Hz to 300 Hz, log-spaced.
+    """
+    f = np.logspace(-1, np.log10(300.0), 700) if f_hz is None else f_hz
+    return {title: frequency_responses(model, Design(), f) for title, model in models.items()}
+
+
+def method_table(root: str | os.PathLike | None = None) -> Table:
+    """The paper's cascade against the fast optimiser (full profile): the recorded measurements, not recomputed.
+
+    Parameters
+    ----------
+    root : path, optional
+        Project root with ``benchmarks/results/`` (:func:`iwmlib.book.measurements.method_reports`).
+    """
+    reports = method_reports(root)
+    note = report_note(reports) or "No recorded measurement in benchmarks/results/: run make bench-methods."
+    caption = "The paper's cascade against the fast optimiser, full profile (measured, not recomputed at this build)"
+    return method_comparison_table(reports, caption=caption, note=note)

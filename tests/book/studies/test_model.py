@@ -43,3 +43,37 @@ def test_the_models_compared(indices):
     assert rows[0][3] == "no motor gap" and rows[0][4] == "–"  # the quarter car has no motor gap
     table1 = page.table1(VehicleParameters(), {"m2": 380.0})
     assert "Overridden in this run: m2." in table1.note
+
+
+def test_the_models_responses_on_the_chapters_grid():
+    from iwmlib.book.plots import frequency_responses
+
+    models = page.three_models(VehicleParameters())
+    curves = page.model_responses(models)
+    assert list(curves) == list(models)
+    f = curves[next(iter(models))]["f"]
+    assert len(f) == 700 and f[0] == pytest.approx(0.1) and f[-1] == pytest.approx(300.0)
+    title, model = next(iter(models.items()))
+    direct = frequency_responses(model, iwm.Design(), [1.0, 10.0])  # a second, direct computation
+    again = page.model_responses({title: model}, [1.0, 10.0])[title]
+    assert again["acceleration"] == pytest.approx(direct["acceleration"], rel=1e-15)
+
+
+def test_the_method_table_with_and_without_recorded_measurements(tmp_path):
+    import json
+
+    from iwmlib.book import measurements
+
+    empty = page.method_table(tmp_path)
+    assert empty.rows == [] and "run make bench-methods" in empty.note
+    (tmp_path / "benchmarks" / "results").mkdir(parents=True)
+    report = {
+        "profile": "full",
+        "method": "fast",
+        "commit": "0123456789abcdef",
+        "studies": {"bushes": {"wall_s": 5.0, "summary": [{"label": "x", "case": "c", "index": "Jm", "value": 1e-7,
+                                                             "change_percent": -80.0}]}},
+    }  # fmt: skip
+    (tmp_path / measurements.METHOD_REPORTS["fast"]).write_text(json.dumps(report), encoding="utf-8")
+    table = page.method_table(tmp_path)
+    assert len(table.rows) == 1 and "0123456789" in table.note and table.caption.startswith("The paper's cascade")
