@@ -36,3 +36,30 @@ def test_table_3_and_its_glues(optima, tmp_path):
     assert glued["pair_Jm"].value == pytest.approx(1e6 * pair["Jm"], rel=1e-15)
     assert glued["pair_layouts"].value == f"G = {pair['stator_bush']['layout']}, Y = {pair['rotor_bush']['layout']}"
     assert glued["single_g_k"].unit == "N/m" and glued["pair_change"].kind == "optimum"
+
+
+def test_the_design_tables(quick, optima):
+    _, records = quick
+    assert len(page.damper_designs_table(optima).rows) == 3
+    table = page.inerter_designs_table(optima)
+    assert [row[0] for row in table.rows] == ["best $G$ alone", "best $Y$ alone", "best pair"]
+    assert len(page.all_bushes_table(records["bushes"]).rows) == len(records["bushes"])
+
+
+def test_figure_4s_designs_simulated_and_their_rms(optima):
+    import iwmlib as iwm
+    from iwmlib.road import Road, random_road
+    from iwmlib.simulate import simulate
+
+    designs = page.fig4_designs(optima)
+    assert list(designs) == ["default dampers", "best damper bushes", "best inerter bushes"]
+    model, road = iwm.iwm_model(), Road()
+    responses = page.simulate_fig4(designs, model, road, 4.0, 2000.0, 3)
+    rms = page.gap_rms(responses)
+    profile = random_road(road, duration=4.0, fs=2000.0, seed=3)  # a second, direct simulation
+    direct = simulate(designs["best inerter bushes"], model, profile)
+    gap = direct.outputs["gap"][direct.t >= 2.0]
+    assert rms["best inerter bushes"] == pytest.approx(1e6 * float((gap**2).mean() ** 0.5), rel=1e-6)
+    glued = {g.name: g for g in page.rms_glues(rms, 4.0)}
+    assert glued["rms_inerter"].unit == "µm" and glued["rms_inerter"].kind == "design"
+    assert glued["duration"].value == 4.0
