@@ -77,6 +77,7 @@ __all__ = [
     "NONIDEAL",
     "PARASITIC_SYMBOLS",
     "is_positive_real_biquadratic",
+    "biquadratic_excess",
     "biquadratic_absorber",
     "layout_biquadratic",
 ]
@@ -751,6 +752,43 @@ def is_positive_real_biquadratic(num: object, den: object, rtol: float = PR_RTOL
         gap = (np.sqrt(a2 * d0) - np.sqrt(a0 * d2)) ** 2 - a1 * d1
         ok = gap <= rtol * (a2 * d0 + a0 * d2)
     return finite & signs & nonzero & ok
+
+
+def biquadratic_excess(num: object, den: object) -> np.ndarray:
+    """The excess e = a1 d1 - (sqrt(a2 d0) - sqrt(a0 d2))^2 of a biquadratic over the positive-real edge.
+
+    For non-negative coefficients (neither polynomial all zero) e >= 0 is the
+    condition of :func:`is_positive_real_biquadratic` (there tested with a
+    tolerance and after scaling): e > 0 inside the passive set, e = 0 on its
+    edge. With d1 = 1 its unit is that of a1 (N s/m for an admittance).
+
+    Parameters
+    ----------
+    num, den : array_like, shape (..., 3)
+        Numerator [a2, a1, a0] and denominator [d2, d1, d0] (non-negative), descending powers of s; leading
+        axes a batch.
+
+    Returns
+    -------
+    ndarray
+        One excess per biquadratic of the batch (units of a1 d1).
+
+    Examples
+    --------
+    A damper c = 800 N s/m in parallel with an inerter and a spring, Y = (b s^2 + c s + k)/s, has e = c;
+    a spring in series with a damper and an inerter in parallel (III-3) lies on the edge:
+
+    >>> float(biquadratic_excess([50.0, 800.0, 2e4], [0.0, 1.0, 0.0]))
+    800.0
+    >>> k, c, b = 2e4, 800.0, 50.0
+    >>> float(biquadratic_excess([0.0, k * b / c, k], [b / c, 1.0, k / c]))
+    0.0
+    """
+    num = np.asarray(num, dtype=float)
+    den = np.asarray(den, dtype=float)
+    a2, a1, a0 = num[..., 0], num[..., 1], num[..., 2]
+    d2, d1, d0 = den[..., 0], den[..., 1], den[..., 2]
+    return a1 * d1 - (np.sqrt(a2 * d0) - np.sqrt(a0 * d2)) ** 2
 
 
 #: Largest coefficient of a biquadratic, scaled so that d1 = 1 (or d2 = 1, or d0 = 1, the first that is
