@@ -24,7 +24,7 @@ def test_an_unknown_chapter_is_refused():
 # --------------------------------------------------------------------------
 # thin chapters (issue 18): what a chapter computes is a library call
 
-#: Most code lines of a chapter outside its parameters cell and its exercises' worked solutions.
+#: Most code lines of a chapter outside its parameters cell, its exercises' worked solutions included.
 MAX_CODE_LINES = 50
 
 
@@ -54,7 +54,7 @@ def code_lines(notebook: dict) -> tuple[int, int]:
     return main, solutions
 
 
-def test_code_lines_are_counted_outside_parameters_and_solutions():
+def test_code_lines_are_counted_outside_parameters_main_and_solutions_apart():
     def cell(kind, source, tags=()):
         return {"cell_type": kind, "source": source, "metadata": {"tags": list(tags)}}
 
@@ -69,13 +69,16 @@ def test_code_lines_are_counted_outside_parameters_and_solutions():
         ]
     }
     assert code_lines(notebook) == (5, 1)  # x, y over three lines, run.provenance(); print(x)
+    assert sum(code_lines(notebook)) == 6  # what the rule counts
 
 
 @pytest.mark.parametrize("chapter", CHAPTERS, ids=lambda ch: ch.short)
 def test_every_chapter_is_thin(chapter):
-    """At most MAX_CODE_LINES code lines outside the parameters cell and the worked solutions."""
+    """At most MAX_CODE_LINES code lines outside the parameters cell, the worked solutions included."""
     import json
 
     notebook = json.loads((project_root() / "notebooks" / chapter.filename).read_text(encoding="utf-8"))
-    main, _ = code_lines(notebook)
-    assert main <= MAX_CODE_LINES, f"{chapter.filename}: {main} code lines; move what it computes into iwmlib"
+    main, solutions = code_lines(notebook)
+    assert main + solutions <= MAX_CODE_LINES, (
+        f"{chapter.filename}: {main} code lines and {solutions} in the solutions; move what it computes into iwmlib"
+    )
