@@ -295,9 +295,9 @@ def road_record_glues(profile: RoadProfile, model: LumpedModel, road: Road, dura
         Glue("duration_used", duration, "s"),
         Glue("sim_J1", measured["acceleration"], "m/s²", "design"),
         Glue("index_J1", index.J1, "m/s²"),
-        Glue("sim_J1_diff", 100 * (measured["acceleration"] / index.J1 - 1), "%", "design"),
+        Glue("sim_J1_diff", percent_change(measured["acceleration"], index.J1), "%", "design"),
         Glue("sim_J1_sigma", 100 * sigma_1s["acceleration"] / duration**0.5, "%"),
-        Glue("sim_J3_diff", 100 * (measured["tyre_force"] / index.J3 - 1), "%", "design"),
+        Glue("sim_J3_diff", percent_change(measured["tyre_force"], index.J3), "%", "design"),
         Glue("fig_running_rms", figure),
     ]
 

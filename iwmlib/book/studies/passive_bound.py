@@ -12,7 +12,7 @@ import numpy as np
 
 from ...model import Design
 from ...optimise import BIQUADRATIC_BOUNDS
-from ...quantities import INDICES, SLOT_SYMBOLS, SLOTS
+from ...quantities import INDICES, SLOT_SYMBOLS, SLOTS, percent_change
 from ..links import ExplorerLink
 from ..numbers import Glue
 from ..tables import Table, fmt, percent
@@ -66,8 +66,8 @@ def bound_glues(bounds: Mapping[str, Mapping]) -> list[Glue]:
             Glue(f"{key}_layout", q.display(rec["best_layout"]), unit, "optimum"),
             Glue(f"{key}_layout_case", rec["best_layout_case"], kind="design"),
             Glue(f"{key}_layout_explorer", ExplorerLink(layout_design)),
-            Glue(f"{key}_bound_change", 100 * (rec["bound"] / default - 1), "%", "optimum"),
-            Glue(f"{key}_layout_change", 100 * (rec["best_layout"] / default - 1), "%", "optimum"),
+            Glue(f"{key}_bound_change", percent_change(rec["bound"], default), "%", "optimum"),
+            Glue(f"{key}_layout_change", percent_change(rec["best_layout"], default), "%", "optimum"),
             Glue(f"{key}_gap", rec["gap_percent"], "%", "design"),
             Glue(f"{key}_source", source, kind="design"),
             Glue(f"{key}_active", ", ".join(rec["active_constraints"]) or "none", kind="design"),
@@ -103,14 +103,14 @@ def bound_table(bounds: Mapping[str, Mapping], paper_note: str = "") -> Table:
     for name, rec in bounds.items():
         q = INDICES[rec["objective"]]
         default = rec["default"][rec["objective"]]
-        layout_change = percent(100 * (rec["best_layout"] / default - 1))
+        layout_change = percent(percent_change(rec["best_layout"], default))
         rows.append(
             [
                 f"{name}",
                 f"${q.tex}$ [{q.display_unit}]",
                 fmt(q.display(default)),
                 f"{rec['best_layout_case']}<br>{fmt(q.display(rec['best_layout']))} ({layout_change})",
-                f"{fmt(q.display(rec['bound']))} ({percent(100 * (rec['bound'] / default - 1))})",
+                f"{fmt(q.display(rec['bound']))} ({percent(percent_change(rec['bound'], default))})",
                 percent(rec["gap_percent"]),
                 ", ".join(rec["active_constraints"]) or "–",
                 "search" if rec["bound_source"] == "search" else "layout",
