@@ -22,7 +22,6 @@ from pathlib import Path
 from typing import Any, cast
 
 from .._validation import check_jobs, check_seed
-from ..networks import LAYOUTS
 from ..optimise import METHODS
 from ..parameters import VehicleParameters
 from ..road import Road
@@ -31,7 +30,7 @@ from . import bushes, fullband, jm_all, pareto, passive_bound, practical, relaxa
 from .cluster import check_dask, dask_from_env
 from .common import PARETO_FREE, Study  # noqa: F401 (PARETO_FREE: imported from here by benchmarks)
 from .engine import Context, run_inputs
-from .profiles import PROFILE_SETTINGS, PROFILES, Profile
+from .profiles import PROFILE_SETTINGS, PROFILES, Profile, check_layouts
 from .schema import AnyRecord, StudyRecord
 from .store import read_run, run_key, run_path, write_run
 
@@ -110,20 +109,6 @@ def study_closure(names: Iterable[str]) -> tuple[str, ...]:
 def _check_name(name: str) -> None:
     if name not in CATALOGUE:
         raise ValueError(f"unknown study {name!r}; known: {', '.join(STUDIES)}")
-
-
-def _check_layouts(layouts: Sequence[str] | None, profile: Profile) -> tuple[str, ...]:
-    if layouts is None:
-        return profile.layouts
-    if isinstance(layouts, str) or not isinstance(layouts, Iterable):
-        raise ValueError(f"layouts must be a sequence of layout names, got {layouts!r}")
-    names = tuple(dict.fromkeys(layouts))
-    if not names:
-        raise ValueError("layouts must name at least one layout")
-    for name in names:
-        if name not in LAYOUTS:
-            raise ValueError(f"unknown layout {name!r}; known: {', '.join(LAYOUTS)}")
-    return names
 
 
 def _check_options(name: str, options: Mapping | None, profile: Profile, params: VehicleParameters | None) -> dict:
@@ -221,7 +206,7 @@ class RunSpec:
             n_jobs=check_jobs(self.n_jobs),
             results_dir=Path(self.results_dir),
             progress=self.progress,
-            layouts=_check_layouts(self.layouts, profile),
+            layouts=check_layouts(self.layouts, profile),
             options=_check_options(self.name, self.options, profile, self.params),
             dask=dask_from_env() if self.dask is None else check_dask(self.dask),
         )

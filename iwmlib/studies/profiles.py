@@ -2,14 +2,22 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from ..networks import LAYOUTS
 from ..optimise.problem import Budget
 from .records import PARETO_STRUT, STAGE_REFINE, STAGE_SCREEN, STAGE_SHORTLIST
 
-__all__ = ["PROFILES", "PROFILE_SETTINGS", "Profile", "Stage", "RobustnessSettings", "ROBUSTNESS_SETTINGS"]
+__all__ = [
+    "PROFILES",
+    "PROFILE_SETTINGS",
+    "Profile",
+    "Stage",
+    "RobustnessSettings",
+    "ROBUSTNESS_SETTINGS",
+    "check_layouts",
+]
 
 #: Profiles: ``quick`` (tests, CI) and ``full`` (the book).
 PROFILES: tuple[str, ...] = ("quick", "full")
@@ -233,3 +241,41 @@ ROBUSTNESS_SETTINGS: dict[str, RobustnessSettings] = {
         all_refine_budget=_FULL_BUDGET,
     ),
 }
+
+
+def check_layouts(layouts: Sequence[str] | None, profile: Profile) -> tuple[str, ...]:
+    """The layouts a run tries at each location: ``layouts`` checked, or the profile's subset.
+
+    Parameters
+    ----------
+    layouts : sequence of str or None
+        Layout names (of :data:`iwmlib.networks.LAYOUTS`; repeats dropped, order kept), or None for the
+        profile's own subset.
+    profile : Profile
+        The run's profile.
+
+    Returns
+    -------
+    tuple of str
+
+    Raises
+    ------
+    ValueError
+        For a string, a non-sequence, an empty sequence or an unknown layout name.
+
+    Examples
+    --------
+    >>> check_layouts(["III-3", "I-1", "III-3"], PROFILE_SETTINGS["quick"])
+    ('III-3', 'I-1')
+    """
+    if layouts is None:
+        return profile.layouts
+    if isinstance(layouts, str) or not isinstance(layouts, Iterable):
+        raise ValueError(f"layouts must be a sequence of layout names, got {layouts!r}")
+    names = tuple(dict.fromkeys(layouts))
+    if not names:
+        raise ValueError("layouts must name at least one layout")
+    for name in names:
+        if name not in LAYOUTS:
+            raise ValueError(f"unknown layout {name!r}; known: {', '.join(LAYOUTS)}")
+    return names

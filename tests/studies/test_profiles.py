@@ -25,3 +25,19 @@ def test_quick_is_cheaper_than_full_everywhere():
     assert quick.vehicles < full.vehicles and quick.consistent <= full.consistent
     q, f = PROFILE_SETTINGS["quick"].budget, PROFILE_SETTINGS["full"].budget
     assert q.generations < f.generations and q.local_evaluations < f.local_evaluations
+
+
+def test_check_layouts_keeps_the_order_drops_repeats_and_names_the_bad_one():
+    import pytest
+
+    from iwmlib.networks import LAYOUTS
+    from iwmlib.studies.profiles import PROFILE_SETTINGS, check_layouts
+
+    quick = PROFILE_SETTINGS["quick"]
+    assert check_layouts(None, quick) == quick.layouts
+    assert check_layouts(("III-3", "I-1", "III-3"), quick) == ("III-3", "I-1")
+    assert check_layouts(list(LAYOUTS), quick) == tuple(LAYOUTS)
+    bad_inputs = (("III-3", "sequence of layout names"), ([], "at least one"), (["IV-1"], "unknown layout 'IV-1'"))
+    for bad, message in bad_inputs:
+        with pytest.raises(ValueError, match=message):
+            check_layouts(bad, quick)
