@@ -26,3 +26,12 @@ def test_every_study_says_what_it_does():
 def test_an_unknown_study_is_refused():
     with pytest.raises(ValueError, match="unknown study"):
         run_study("nope", profile="quick")
+
+
+def test_the_catalogue_stays_a_registry():
+    """The registry and the run API only (issue 18): a study's algorithm belongs to its own module."""
+    from pathlib import Path
+
+    import iwmlib.studies.catalogue as catalogue
+
+    assert len(Path(catalogue.__file__).read_text(encoding="utf-8").splitlines()) <= 400
