@@ -7,8 +7,8 @@ from iwmlib.book.studies import all as page
 
 
 @pytest.fixture(scope="module")
-def studies(quick):
-    _, records = quick
+def studies(quick_studies):
+    _, records = quick_studies
     return records
 
 

@@ -38,8 +38,8 @@ def test_table_3_and_its_glues(optima, tmp_path):
     assert glued["single_g_k"].unit == "N/m" and glued["pair_change"].kind == "optimum"
 
 
-def test_the_design_tables(quick, optima):
-    _, records = quick
+def test_the_design_tables(quick_studies, optima):
+    _, records = quick_studies
     assert len(page.damper_designs_table(optima).rows) == 3
     table = page.inerter_designs_table(optima)
     assert [row[0] for row in table.rows] == ["best $G$ alone", "best $Y$ alone", "best pair"]

@@ -48,10 +48,10 @@ def test_the_knee_table_has_one_row_per_knee():
     assert "−18.6" in table.rows[0][3] or "-18.6" in table.rows[0][3]
 
 
-def test_the_glues_of_each_front(quick):
+def test_the_glues_of_each_front(quick_studies):
     from iwmlib.studies.records import pareto_front
 
-    _, records = quick
+    _, records = quick_studies
     glued = {g.name: g for g in pareto.front_glues(records["pareto"])}
     assert len(glued) == 2 * len(PARETO_FRONTS) * 8 + 2
     top = pareto_front(records["pareto"], "J1-Jm", PARETO_ALL)

@@ -74,12 +74,12 @@ def test_the_glues_of_the_caps_and_of_the_nonideal_records():
     assert glued["b_upper"] == 1e5 and glued["J1_all_b_max"] == 250.0
 
 
-def test_the_headline_optima_and_the_inertance_bound(quick):
+def test_the_headline_optima_and_the_inertance_bound(quick_studies):
     from iwmlib.book.studies.practical import headline_optima, inertance_upper
     from iwmlib.optimise import Bounds
     from iwmlib.studies.practical import HEADLINES
 
-    _, records = quick
+    _, records = quick_studies
     optima = headline_optima({name: records[name] for name in ("bushes", "jm_all", "all")})
     assert list(optima) == list(HEADLINES)
     j1 = min(r["J1"] for r in records["all"] if r["objective"] == "J1" and r["feasible"])

@@ -87,7 +87,7 @@ def test_the_headline_table_states_each_spread_with_true_minus_signs():
     assert "-" not in row[4]
 
 
-def test_the_options_given_and_the_base_vehicles_headlines(quick):
+def test_the_options_given_and_the_base_vehicles_headlines(quick_studies):
     from iwmlib.paper import PAPER_RESULTS
 
     assert robustness.study_options(3, None, 0.1, 1, "free") == {
@@ -96,7 +96,7 @@ def test_the_options_given_and_the_base_vehicles_headlines(quick):
         "draw_seed": 1,
         "unsprung_total": "free",
     }
-    _, records = quick
+    _, records = quick_studies
     base_records, base, paper = robustness.headline_bases(
         records["bushes"], records["all"], lambda name: PAPER_RESULTS[name]["change_percent"]
     )
@@ -109,10 +109,10 @@ def test_the_options_given_and_the_base_vehicles_headlines(quick):
     assert paper["damper bushes, Jm"] == -82.5
 
 
-def test_the_protocol_glues_read_the_profiles_settings(quick):
+def test_the_protocol_glues_read_the_profiles_settings(quick_studies):
     from iwmlib.studies.profiles import ROBUSTNESS_SETTINGS
 
-    _, records = quick
+    _, records = quick_studies
     base_records, _, _ = robustness.headline_bases(records["bushes"], records["all"], lambda name: None)
     glued = {g.name: g.value for g in robustness.protocol_glues(records["robustness"], "quick", base_records)}
     assert glued["n_refined"] == ROBUSTNESS_SETTINGS["quick"].refine_pairs

@@ -25,11 +25,11 @@ def test_the_figure_draws_from_the_quick_studys_records(quick_studies):
         plt.close(fig)
 
 
-def test_the_worst_cases_and_their_glues(quick, tmp_path):
+def test_the_worst_cases_and_their_glues(quick_studies, tmp_path):
     from iwmlib.book.run import Run
     from iwmlib.quantities import INDICES
 
-    _, records = quick
+    _, records = quick_studies
     cases = {rec["case"]: rec for rec in records["sensitivity"]}
     run = Run(results_dir=tmp_path)
     glued = {g.name: g for g in sensitivity.setting_glues(cases, 0.2)}

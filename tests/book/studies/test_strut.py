@@ -7,8 +7,8 @@ from iwmlib.book.studies import strut as page
 
 
 @pytest.fixture(scope="module")
-def records(quick):
-    _, studies = quick
+def records(quick_studies):
+    _, studies = quick_studies
     return studies["strut"]
 
 
