@@ -18,7 +18,7 @@ from ..networks import LAYOUTS, absorber, removable_symbols, symbols
 from ..quantities import INDICES, OUTPUTS, SLOT_SYMBOLS, SLOTS
 from ..road import Road
 from ..spectra import analytic_psd
-from .plots import RESPONSE_LABELS, frequency_responses
+from .plots.responses import RESPONSE_LABELS, frequency_responses
 from .tables import Table, difference, fmt
 
 __all__ = ["SLIDER_RANGES", "explorer_figure", "design_from_controls", "explorer"]

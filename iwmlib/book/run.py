@@ -37,7 +37,7 @@ from ..studies.engine import merge_warnings, one_line_warning
 from .chapters import project_root
 from .numbers import Glue
 from .parameters import COMMON_PARAMETERS, check_parameters, notebook_parameters
-from .plots import use_book_style
+from .plots.style import use_book_style
 from .provenance import provenance, provenance_table
 from .tables import Table
 

@@ -11,7 +11,7 @@ from ...quantities import INDICES, SLOTS
 from ...studies.records import best, relaxation_reach
 from ..links import ExplorerLink
 from ..numbers import Glue
-from ..plots import design_label
+from ..plots.labels import design_label
 from ..tables import Row, Table, comparison_table, results_table
 
 if TYPE_CHECKING:  # pragma: no cover

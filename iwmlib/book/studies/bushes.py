@@ -17,7 +17,7 @@ from ...road import Road, random_road
 from ...simulate import Response, simulate
 from ..links import ExplorerLink
 from ..numbers import Glue
-from ..plots import plot_simulated_psds
+from ..plots.psds import plot_simulated_psds
 from ..tables import Row, Table, comparison_table, results_table, sci
 
 if TYPE_CHECKING:  # pragma: no cover

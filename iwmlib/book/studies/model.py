@@ -18,7 +18,7 @@ from ...parameters import VehicleParameters
 from ...quantities import INDICES
 from ..measurements import method_reports, report_note
 from ..numbers import Glue
-from ..plots import frequency_responses
+from ..plots.responses import frequency_responses
 from ..tables import Row, Table, comparison_table, fmt, method_comparison_table, parameter_rows, sci
 
 __all__ = [

@@ -15,7 +15,7 @@ from ...networks import parse_absorber_spec
 from ...quantities import INDICES, OUTPUTS, SLOTS
 from ...road import Road
 from ...spectra import rms_relative_standard_error
-from ..plots import design_label
+from ..plots.labels import design_label
 from ..tables import Table, difference, fmt
 
 __all__ = ["chosen_designs", "designs_table", "rms_table"]
