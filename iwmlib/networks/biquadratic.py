@@ -12,10 +12,8 @@ from .elements import BIQUADRATIC_SYMBOLS
 
 __all__ = [
     "PR_RTOL",
-    "BIQUADRATIC_MAX",
     "is_positive_real_biquadratic",
     "biquadratic_excess",
-    "biquadratic_in_range",
 ]
 
 
