@@ -67,7 +67,9 @@ def test_the_reference_covers_the_public_api():
     assert len(public_callables()) >= 60
     for name in (
         "iwmlib.model",
-        "iwmlib.networks",
+        "iwmlib.networks.elements",
+        "iwmlib.networks.absorbers",
+        "iwmlib.networks.specs",
         "iwmlib.indices.evaluate",
         "iwmlib.optimise.problem",
         "iwmlib.optimise.verify",

@@ -10,7 +10,9 @@ ROOT = Path(__file__).resolve().parent.parent
 PACKAGE, TESTS = ROOT / "iwmlib", ROOT / "tests"
 
 #: Modules without a mirrored test file, and why (at most a tenth of the package).
-UNMIRRORED: dict[str, str] = {}
+UNMIRRORED: dict[str, str] = {
+    "iwmlib/networks/nonideal.py": "the non-ideal inerter is tested where it is used: tests/studies/test_practical.py",
+}
 
 
 def _mirror(module: Path) -> Path:
