@@ -82,7 +82,7 @@ class Absorber:
         return admittance(self.tree, self.values, s)
 
     def rational(self) -> tuple[np.ndarray, np.ndarray]:
-        """(p, q), ascending coefficients of Y(s) = p(s)/q(s); see :func:`rational`."""
+        """(p, q), ascending coefficients of Y(s) = p(s)/q(s); see :func:`~iwmlib.networks.polynomial_form.rational`."""
         return rational(self.tree, self.values)
 
     @property
@@ -182,7 +182,7 @@ def layout_biquadratic(ab: Absorber) -> tuple[np.ndarray, np.ndarray]:
     """The biquadratic coefficients of an absorber (exact up to rounding).
 
     Every named layout has an admittance of degree <= 2; its coefficients
-    come from :func:`rational` (the series/parallel algebra, s factors
+    come from :func:`~iwmlib.networks.polynomial_form.rational` (the series/parallel algebra, s factors
     cancelled), padded to degree 2 (a constant denominator, as of a damper
     c = c s / s, multiplied by s) and scaled so that d1 = 1 (or d2 = 1 if
     d1 = 0, as for III-5, whose denominator is b s^2 + k).

@@ -1,6 +1,6 @@
 """The monomial maps: the coefficients of Y = p/q as fixed matrices applied to the products of the element
-values (a tree with distinct symbols is multilinear in them); used by :func:`~iwmlib.networks.rational` and
-:mod:`iwmlib.indices.batch`.
+values (a tree with distinct symbols is multilinear in them); used by
+:func:`~iwmlib.networks.polynomial_form.rational` and :mod:`iwmlib.indices.batch`.
 """
 
 from __future__ import annotations
@@ -60,7 +60,7 @@ def monomial_maps(tree: Network, zero_springs: frozenset[str] = frozenset()):
     -------
     (names, p_map, q_map) or None
         ``monomials(names, values) @ p_map`` are the ascending coefficients
-        of p in Y = p/q, exactly as :func:`rational` gives them, for every
+        of p in Y = p/q, exactly as :func:`~iwmlib.networks.polynomial_form.rational` gives them, for every
         positive value of the remaining elements ``names``. None for a tree
         in which a symbol names two elements (not multilinear).
     """
