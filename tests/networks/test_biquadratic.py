@@ -2,22 +2,9 @@
 
 import numpy as np
 
-from iwmlib.networks import (
-    LAYOUTS,
-    absorber,
-    symbols,
-)
-
-VALUES = [dict(k=2e4, c=3e3, b=150.0), dict(k=3e6, c=40.0, b=2.5), dict(k=120.0, c=8e4, b=9e3)]
-S = np.array([0.3j, 2.0 + 5j, 40j, -1.0 + 300j, 5e3j])
-
-
-def _values(layout, vals):
-    return {sym: vals[sym] for sym in symbols(LAYOUTS[layout])}
-
 
 def test_the_excess_over_the_positive_real_edge():
-    from iwmlib.networks import LAYOUTS, biquadratic_excess, layout_biquadratic, symbols
+    from iwmlib.networks import LAYOUTS, absorber, biquadratic_excess, layout_biquadratic, symbols
 
     values = {"k": 2e4, "c": 800.0, "b": 50.0}
     excess = {}

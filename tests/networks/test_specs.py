@@ -1,20 +1,10 @@
 """iwmlib.networks.specs: spec strings read and written back."""
 
-import numpy as np
 import pytest
 
 from iwmlib.networks import (
-    LAYOUTS,
     parse_absorber_spec,
-    symbols,
 )
-
-VALUES = [dict(k=2e4, c=3e3, b=150.0), dict(k=3e6, c=40.0, b=2.5), dict(k=120.0, c=8e4, b=9e3)]
-S = np.array([0.3j, 2.0 + 5j, 40j, -1.0 + 300j, 5e3j])
-
-
-def _values(layout, vals):
-    return {sym: vals[sym] for sym in symbols(LAYOUTS[layout])}
 
 
 @pytest.mark.parametrize(
