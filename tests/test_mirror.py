@@ -10,9 +10,7 @@ ROOT = Path(__file__).resolve().parent.parent
 PACKAGE, TESTS = ROOT / "iwmlib", ROOT / "tests"
 
 #: Modules without a mirrored test file, and why (at most a tenth of the package).
-UNMIRRORED: dict[str, str] = {
-    "iwmlib/networks/nonideal.py": "the non-ideal inerter is tested where it is used: tests/studies/test_practical.py",
-}
+UNMIRRORED: dict[str, str] = {}
 
 
 def _mirror(module: Path) -> Path:
