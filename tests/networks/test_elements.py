@@ -13,22 +13,16 @@ from iwmlib.networks import (
     Spring,
     admittance,
     rational,
-    symbols,
 )
 
-VALUES = [dict(k=2e4, c=3e3, b=150.0), dict(k=3e6, c=40.0, b=2.5), dict(k=120.0, c=8e4, b=9e3)]
-S = np.array([0.3j, 2.0 + 5j, 40j, -1.0 + 300j, 5e3j])
-
-
-def _values(layout, vals):
-    return {sym: vals[sym] for sym in symbols(LAYOUTS[layout])}
+from .cases import VALUES, S, layout_values
 
 
 @pytest.mark.parametrize("layout", list(LAYOUTS))
 @pytest.mark.parametrize("vals", VALUES)
 def test_admittance_matches_hand_formula(layout, vals):
-    mine = admittance(LAYOUTS[layout], _values(layout, vals), S)
-    hand = ref.admittance(layout, S, **_values(layout, vals))
+    mine = admittance(LAYOUTS[layout], layout_values(layout, vals), S)
+    hand = ref.admittance(layout, S, **layout_values(layout, vals))
     np.testing.assert_allclose(mine, hand, rtol=1e-12)
 
 

@@ -11,22 +11,16 @@ from iwmlib.networks import (
     admittance,
     rational,
     static_stiffness,
-    symbols,
 )
 
-VALUES = [dict(k=2e4, c=3e3, b=150.0), dict(k=3e6, c=40.0, b=2.5), dict(k=120.0, c=8e4, b=9e3)]
-S = np.array([0.3j, 2.0 + 5j, 40j, -1.0 + 300j, 5e3j])
-
-
-def _values(layout, vals):
-    return {sym: vals[sym] for sym in symbols(LAYOUTS[layout])}
+from .cases import VALUES, S, layout_values
 
 
 @pytest.mark.parametrize("layout", list(LAYOUTS))
 @pytest.mark.parametrize("vals", VALUES)
 def test_rational_form_matches_direct_evaluation(layout, vals):
-    p, q = rational(LAYOUTS[layout], _values(layout, vals))
-    direct = admittance(LAYOUTS[layout], _values(layout, vals), S)
+    p, q = rational(LAYOUTS[layout], layout_values(layout, vals))
+    direct = admittance(LAYOUTS[layout], layout_values(layout, vals), S)
     via_poly = np.polyval(p[::-1], S) / np.polyval(q[::-1], S)
     np.testing.assert_allclose(via_poly, direct, rtol=1e-12)
 
@@ -38,7 +32,7 @@ def test_structural_common_factors_are_cancelled():
     np.testing.assert_array_equal(q, [0.0, 1.0])
 
 
-def test_batched_values():
+def test_batchedlayout_values():
     c = np.array([1e3, 2e3, 5e3])
     p, q = rational(LAYOUTS["III-4"], {"k": 1e4, "c": c, "b": 50.0})
     assert p.shape[0] == q.shape[0] == 3
@@ -46,7 +40,7 @@ def test_batched_values():
 
 @pytest.mark.parametrize("layout", list(LAYOUTS))
 def test_static_stiffness_is_unchanged_with_parallel_spring_fixed_to_zero(layout):
-    vals = _values(layout, VALUES[0])
+    vals = layout_values(layout, VALUES[0])
     if layout in PARALLEL_SPRING_LAYOUTS:
         assert static_stiffness(LAYOUTS[layout], vals) == pytest.approx(vals["k"])
         vals["k"] = 0.0
