@@ -1,7 +1,8 @@
 """The two search methods, ``"fast"`` and ``"paper"``, and their fixed settings.
 
-``"fast"``: differential evolution (scipy), then an SLSQP polish with
-batched central-difference gradients; ``"paper"``: particle swarm, pattern
+``"fast"``: differential evolution (scipy's, its draws compiled:
+:mod:`iwmlib.optimise.evolution`), then an SLSQP polish with batched
+central-difference gradients; ``"paper"``: particle swarm, pattern
 search (pymoo), then Nelder-Mead (scipy). Both run on a ``_Search`` and
 share the local stage's budget between the best distinct candidates.
 :func:`algorithm_settings` are their fixed settings, part of every cache
@@ -120,13 +121,14 @@ def _fast(search: _Search, budget: Budget, seed: int, start_points: list[dict[st
     """Differential evolution, then SLSQP from the best distinct members; returns the global stage's evaluations."""
     rng = np.random.default_rng(seed)
     size = max(5, budget.population * search.dim)
-    import scipy.optimize  # here, not at import: a chapter that reads results needs neither
-    from scipy.stats import qmc
+    from scipy.stats import qmc  # here, not at import: a chapter that reads results needs neither
+
+    from .evolution import differential_evolution
 
     unit = qmc.LatinHypercube(d=search.dim, rng=rng).random(size)
     lhs = search.bounds[:, 0] + unit * (search.bounds[:, 1] - search.bounds[:, 0])
     init = search.start_points(start_points, lhs)
-    result = scipy.optimize.differential_evolution(
+    result = differential_evolution(
         lambda xt: search.score(xt.T),
         search.bounds,
         maxiter=budget.generations,
