@@ -398,6 +398,13 @@ class BatchEvaluator:
             self._columns_by_slot.setdefault(slot, []).append((sym, col))
         self._maps: dict[tuple, tuple[np.ndarray, dict[str, slice]]] = {}  # this evaluator's view of _COMBINED
         self._half_factors: dict[int, np.ndarray] = {}  # the Jm sum's scale and sign of each coefficient
+        # the search's own case, evaluated by :meth:`_rejecting_chunk`: element trees, J1, J3 (and Jm) only
+        self._rejecting = fallback == "reject" and self._checked_at_once and not with_jm_h2 and not with_ride
+        self._removable_at = [
+            (slot, tuple((sym, col) for sym, col in self._columns_by_slot[slot] if sym in self._removable[slot]))
+            for slot in self.trees
+        ]
+        self._plans: dict[tuple, tuple] = {}  # zero pattern -> (monomial columns per slot, combined map)
 
     #: Designs evaluated together; bounds the memory of the work arrays
     #: (the outer product of the slots' features and the polynomials).
@@ -620,6 +627,12 @@ class BatchEvaluator:
             A design that is not asymptotically stable (exact Routh test)
             gets ``inf``, with a ``RuntimeWarning``.
         """
+        if self._rejecting and not isinstance(values, Mapping):
+            arr = np.asarray(values, dtype=float)
+            arr = arr[None, :] if arr.ndim == 1 else arr
+            if arr.ndim == 2 and arr.shape[1] == len(self.parameter_names) and len(arr) <= self.chunk_size:
+                if self._valid_columns(arr):  # else the checks of _values_by_slot say what is wrong
+                    return self._rejecting_chunk(arr)
         by_slot, count = self._values_by_slot(values)
         keys = ["J1", "J3"] + (["Jm"] if self.has_gap else []) + (["Jm_H2"] if self.has_gap and self.with_jm_h2 else [])
         keys += ["J1_Wk", "J2"] if self.with_ride else []
@@ -657,6 +670,86 @@ class BatchEvaluator:
             uncertified=uncertified if self.fallback == "reject" else None,
             ill_conditioned=ill,
             error_bound=error_bound if self.fallback == "exact" else None,
+        )
+
+    def _plan(self, arr: np.ndarray) -> tuple:
+        """The monomial columns of each slot and the combined map for the zero pattern of ``arr``'s rows.
+
+        Made once per pattern of removed parallel springs (by
+        :meth:`_slot_features` and :meth:`_combined_map`, so the map is the
+        one the general path uses): the columns of ``arr`` whose products
+        are the slots' features, slot after slot, how many each slot has
+        (0: a fixed slot, whose feature is 1), the map and its columns.
+        """
+        zeros = tuple(
+            frozenset(sym for sym, col in removable if not arr[:, col].any()) for _, removable in self._removable_at
+        )
+        plan = self._plans.get(zeros)
+        if plan is None:
+            by_slot = {slot: {sym: arr[:, col] for sym, col in cols} for slot, cols in self._columns_by_slot.items()}
+            parts = [self._slot_features(slot, by_slot, len(arr)) for slot in self._polys["slots"]]
+            combined, columns = self._combined_map(tuple(part[2] for part in parts), parts, None)
+            features: list[int] = []
+            counts: list[int] = []
+            for slot in self._polys["slots"]:
+                names: tuple[str, ...] = ()
+                if slot in self.trees:
+                    names = self._weights_cache[(slot, self._tree_keys[slot], zeros[list(self.trees).index(slot)])][0]
+                column_of = dict(self._columns_by_slot.get(slot, ()))
+                features += [column_of[name] for name in names]
+                counts.append(len(names))
+            plan = (np.array(features, dtype=np.int64), np.array(counts, dtype=np.int64), combined, columns)
+            self._plans[zeros] = plan
+        return plan
+
+    def _rejecting_chunk(self, arr: np.ndarray) -> BatchIndices:
+        """J1, J3 and Jm of valid element values ``arr`` (N, P), N at most :attr:`chunk_size`, for ``"reject"``.
+
+        The search's evaluation, with the arithmetic of :meth:`_polynomials`
+        and :meth:`_evaluate_chunk` step for step (the same products, map,
+        solve and sum, so the same bits) and none of their general cases:
+        only element trees, no error bounds, no Jm_H2 or ride indices. A
+        design the float route cannot certify is set to ``inf`` and marked
+        uncertified; one left open (a non-positive H2 norm) goes to the
+        exact route, as in :meth:`__call__`.
+        """
+        count = len(arr)
+        features, counts, combined, columns = self._plan(arr)
+        outer = _kernels().outer_monomials(arr, features, counts)  # the monomials of each slot, multiplied out
+        with np.errstate(over="ignore", invalid="ignore"):  # a design beyond float range is decided exactly
+            flat = outer @ combined
+        den = poly.trim(flat[:, columns["den"]])
+        n = den.shape[1] - 1
+        num = np.zeros((count, 2, n))
+        for i, name in enumerate(("acceleration", "tyre_force")):
+            c = poly.trim(flat[:, columns[name]])
+            if c.shape[-1] > n and c[:, n:].any():  # cannot happen for passive networks
+                raise ArithmeticError(f"{name} transfer function is not strictly proper")
+            num[:, i, : min(n, c.shape[-1])] = c[:, :n]
+        with np.errstate(all="ignore"):
+            h2 = cast(np.ndarray, h2_squared(num, den))
+            certified = routh_stable(den)
+            uncertified = ~certified | np.isnan(h2).any(axis=1)
+            certified[uncertified] = False
+            h2[uncertified] = np.inf
+            h2[certified & (h2 <= 0).any(axis=1)] = np.nan  # -> the exact route
+            indices = self.road.h2_scale * np.sqrt(h2)
+        result = {"J1": indices[:, 0], "J3": indices[:, 1]}
+        if self.has_gap:
+            result["Jm"] = np.where(certified, self._jm(poly.trim(flat[:, columns["gap"]]), den), np.inf)
+        finite = np.ones(count, dtype=bool)
+        for value in result.values():
+            finite &= np.isfinite(value)
+        uncertain = ~finite & ~uncertified
+        if uncertain.any():
+            by_slot = {slot: {sym: arr[:, col] for sym, col in cols} for slot, cols in self._columns_by_slot.items()}
+            self._resolve(np.flatnonzero(uncertain), by_slot, result)
+        return BatchIndices(
+            J1=result["J1"],
+            J3=result["J3"],
+            Jm=result.get("Jm"),
+            uncertified=uncertified,
+            ill_conditioned=np.zeros(count, dtype=bool),
         )
 
     def _evaluate_chunk(self, by_slot, count: int) -> dict[str, np.ndarray]:
@@ -765,11 +858,7 @@ class BatchEvaluator:
                 powers = poly.scale(np.ones(width), self._omega_ref)
                 signs = (-1.0) ** (np.arange(width) // 2)
                 factors = self._half_factors[width] = powers * signs
-            scaled = c * factors
-            both = np.zeros((len(c), 2, (width + 1) // 2))
-            both[:, 0, : (width + 1) // 2] = scaled[:, 0::2]
-            both[:, 1, : width // 2] = scaled[:, 1::2]
-            halves.append(both)
+            halves.append(_kernels().scaled_halves(c, factors))
         total = _kernels().jm_sums(*halves, self._x)
         return np.sqrt(2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step * total)
 

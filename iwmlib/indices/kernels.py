@@ -25,7 +25,7 @@ from llvmlite import ir
 from numba import types
 from numba.extending import intrinsic
 
-__all__ = ["jm_sums", "h2_solve", "routh_stable"]
+__all__ = ["jm_sums", "h2_solve", "routh_stable", "outer_monomials", "scaled_halves"]
 
 #: Floating-point flags of the Jm loop: reassociation and contraction
 #: (fused multiply-add), so the loops over grid points vectorise. No
@@ -456,4 +456,79 @@ def routh_stable(den: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
             for i in range(width):
                 ok = ok and math.isfinite(r0[i]) and math.isfinite(r1[i])
         out[d] = ok
+    return out
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def outer_monomials(values: np.ndarray, columns: np.ndarray, counts: np.ndarray) -> np.ndarray:  # pragma: no cover
+    """The outer product of the slots' monomials of element values, for each design.
+
+    Parameters
+    ----------
+    values : ndarray, shape (N, P)
+        Element values [N/m, N s/m, kg].
+    columns : ndarray of int, shape (sum(counts),)
+        The columns of ``values`` whose products are each slot's monomials,
+        slot after slot.
+    counts : ndarray of int, shape (S,)
+        How many columns each slot has (0: a fixed slot, whose one feature is 1).
+
+    Returns
+    -------
+    ndarray, shape (N, prod(2 ** counts))
+        Row by row what :func:`iwmlib.networks.monomials` of each slot and
+        their outer product (first slot slowest) give: the same products,
+        each rounded once, in the same order, so the same bits.
+    """
+    count = values.shape[0]
+    width = 1
+    largest = 0
+    for k in counts:
+        width *= 1 << k
+        largest = max(largest, k)
+    out = np.empty((count, width))
+    features = np.empty(1 << largest)
+    for d in range(count):
+        out[d, 0] = 1.0
+        filled = 1
+        start = 0
+        for k in counts:
+            size = 1 << k
+            features[0] = 1.0
+            for e in range(k):  # entry m + 2^e is entry m times the value of element e
+                value = values[d, columns[start + e]]
+                half = 1 << e
+                for m in range(half):
+                    features[half + m] = features[m] * value
+            start += k
+            for a in range(filled - 1, -1, -1):  # in place, from the top: entry a * size + b is a's times b's
+                base = out[d, a]
+                for b in range(size - 1, -1, -1):
+                    out[d, a * size + b] = base * features[b]
+            filled *= size
+    return out
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def scaled_halves(coefficients: np.ndarray, factors: np.ndarray) -> np.ndarray:  # pragma: no cover - compiled
+    """The even and the odd part of each polynomial, each coefficient times its factor.
+
+    Parameters
+    ----------
+    coefficients : ndarray, shape (N, W)
+        Ascending coefficients.
+    factors : ndarray, shape (W,)
+        Factor of each coefficient (a power of the frequency scale and the sign of j^2).
+
+    Returns
+    -------
+    ndarray, shape (N, 2, (W + 1) // 2)
+        ``[:, 0]`` the even coefficients times their factors, ``[:, 1]`` the
+        odd ones (zero-padded): the input of :func:`jm_sums`.
+    """
+    count, width = coefficients.shape
+    out = np.zeros((count, 2, (width + 1) // 2))
+    for d in range(count):
+        for i in range(width):
+            out[d, i % 2, i // 2] = coefficients[d, i] * factors[i]
     return out

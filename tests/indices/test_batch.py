@@ -203,3 +203,44 @@ def test_reject_fallback_matches_exact_where_certified():
         assert np.all(np.isinf(getattr(res, name)[res.uncertified]))
     with pytest.raises(ValueError, match="unknown fallback"):
         BatchEvaluator(layouts=layouts, fallback="maybe")
+
+
+@pytest.mark.parametrize(
+    "layouts",
+    [
+        {"strut": "III-7", "stator_bush": "III-5", "rotor_bush": "III-5"},
+        {"strut": "III-1", "rotor_bush": "III-8"},  # springs in parallel with the whole network: removable
+        {"stator_bush": "I-1"},
+    ],
+)
+def test_search_path_of_reject_gives_the_general_paths_bits(layouts):
+    """An array given to a "reject" evaluator takes its own short path (BatchEvaluator._rejecting_chunk);
+    a mapping of the same values takes the general one. Every index, flag and design agree to the bit:
+    random and corner designs, removed parallel springs (0) in some rows or in all of them, one row."""
+    rng = np.random.default_rng(11)
+    fast = BatchEvaluator(layouts=layouts, fallback="reject")
+    r = rng.random((300, len(fast.parameter_names)))
+    u = np.where(rng.random(r.shape) < 0.3, np.round(r), r)  # about a third of the values at a bound
+    cols = []
+    for i, name in enumerate(fast.parameter_names):
+        lo, hi = OPTIMISER_BOUNDS[name[-1]]
+        cols.append(10 ** (lo + u[:, i] * (hi - lo)))
+    X = np.column_stack(cols)
+    removable = [i for i, name in enumerate(fast.parameter_names) if fast._removable_columns[i]]
+    batches = [X, X[:1], X[7:25]]
+    if removable:
+        some, every = X.copy(), X[:40].copy()
+        some[::3, removable[0]] = 0.0
+        every[:, removable] = 0.0
+        batches += [some, every]
+    for batch in batches:
+        mapping = {slot: {sym: batch[:, col] for sym, col in cols} for slot, cols in fast._columns_by_slot.items()}
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            short, general = fast(batch), fast(mapping)
+        for name in ("J1", "J3", "Jm", "Jm_H2", "J1_Wk", "J2", "uncertified", "ill_conditioned", "error_bound"):
+            a, b = getattr(short, name), getattr(general, name)
+            assert (a is None) == (b is None), name
+            if a is not None:
+                assert a.dtype == b.dtype and np.array_equal(a, b, equal_nan=True), name
+    assert len(fast._plans) == (2 if removable else 1)  # the arrays took the short path, once per zero pattern

@@ -101,3 +101,30 @@ def test_exact_determinant_and_cofactor_against_sympy():
     assert sympy.expand(as_poly(determinant(matrix)) - symbolic.det()) == 0
     assert sympy.expand(as_poly(cofactor(matrix, 1, 3)) - symbolic.cofactor(1, 3)) == 0
     assert determinant([]) == (Fraction(1),)
+
+
+def test_outer_monomials_are_the_monomials_multiplied_out_bit_for_bit():
+    rng = np.random.default_rng(3)
+    values = 10 ** rng.uniform(-3, 6, (50, 7))
+    values[:5] = [0.0, np.inf, np.nan, 1e300, 1e-300, 1.0, -2.0]  # rounding, overflow and NaN as numpy has them
+    columns, counts = np.array([4, 0, 2, 6, 1, 3]), np.array([3, 0, 2, 1])
+    expected, start = np.ones((50, 1)), 0
+    with np.errstate(all="ignore"):
+        for k in counts:
+            names = [f"v{c}" for c in columns[start : start + k]]
+            features = networks.monomials(names, {f"v{c}": values[:, c] for c in columns[start : start + k]}, (50,))
+            expected = (expected[:, :, None] * features[:, None, :]).reshape(50, -1)
+            start += k
+    got = kernels.outer_monomials(values, columns, counts)
+    assert got.shape == (50, 2**6) and np.array_equal(got, expected, equal_nan=True)
+
+
+def test_scaled_halves_split_even_and_odd_coefficients_with_their_factors():
+    rng = np.random.default_rng(4)
+    for width in (1, 4, 7):
+        c, factors = rng.normal(size=(6, width)), rng.normal(size=width)
+        both = kernels.scaled_halves(c[:, ::1], factors)
+        assert both.shape == (6, 2, (width + 1) // 2)
+        assert np.array_equal(both[:, 0, : (width + 1) // 2], (c * factors)[:, 0::2])
+        assert np.array_equal(both[:, 1, : width // 2], (c * factors)[:, 1::2])
+        assert not both[:, 1, width // 2 :].any()  # padding
