@@ -399,7 +399,7 @@ class BatchEvaluator:
         self._maps: dict[tuple, tuple[np.ndarray, dict[str, slice]]] = {}  # this evaluator's view of _COMBINED
         self._half_factors: dict[int, np.ndarray] = {}  # the Jm sum's scale and sign of each coefficient
         # the search's own case, evaluated by :meth:`_rejecting_chunk`: element trees, J1, J3 (and Jm) only
-        self._rejecting = fallback == "reject" and self._checked_at_once and not with_jm_h2 and not with_ride
+        self._rejecting = fallback == "reject" and self._checked_at_once
         self._removable_at = [
             (slot, tuple((sym, col) for sym, col in self._columns_by_slot[slot] if sym in self._removable[slot]))
             for slot in self.trees
@@ -679,7 +679,8 @@ class BatchEvaluator:
         :meth:`_slot_features` and :meth:`_combined_map`, so the map is the
         one the general path uses): the columns of ``arr`` whose products
         are the slots' features, slot after slot, how many each slot has
-        (0: a fixed slot, whose feature is 1), the map and its columns.
+        (0: a fixed slot, whose feature is 1), and the maps with their
+        columns (the ride outputs' second, with ``with_ride``).
         """
         zeros = tuple(
             frozenset(sym for sym, col in removable if not arr[:, col].any()) for _, removable in self._removable_at
@@ -688,7 +689,10 @@ class BatchEvaluator:
         if plan is None:
             by_slot = {slot: {sym: arr[:, col] for sym, col in cols} for slot, cols in self._columns_by_slot.items()}
             parts = [self._slot_features(slot, by_slot, len(arr)) for slot in self._polys["slots"]]
-            combined, columns = self._combined_map(tuple(part[2] for part in parts), parts, None)
+            keys = tuple(part[2] for part in parts)
+            maps = [self._combined_map(keys, parts, None)]
+            if self.with_ride:
+                maps.append(self._combined_map(keys, parts, _RIDE_OUTPUTS))
             features: list[int] = []
             counts: list[int] = []
             for slot in self._polys["slots"]:
@@ -698,36 +702,42 @@ class BatchEvaluator:
                 column_of = dict(self._columns_by_slot.get(slot, ()))
                 features += [column_of[name] for name in names]
                 counts.append(len(names))
-            plan = (np.array(features, dtype=np.int64), np.array(counts, dtype=np.int64), combined, columns)
+            plan = (np.array(features, dtype=np.int64), np.array(counts, dtype=np.int64), tuple(maps))
             self._plans[zeros] = plan
         return plan
 
     def _rejecting_chunk(self, arr: np.ndarray) -> BatchIndices:
-        """J1, J3 and Jm of valid element values ``arr`` (N, P), N at most :attr:`chunk_size`, for ``"reject"``.
+        """The indices of valid element values ``arr`` (N, P), N at most :attr:`chunk_size`, for ``"reject"``.
 
         The search's evaluation, with the arithmetic of :meth:`_polynomials`
-        and :meth:`_evaluate_chunk` step for step (the same products, map,
-        solve and sum, so the same bits) and none of their general cases:
-        only element trees, no error bounds, no Jm_H2 or ride indices. A
-        design the float route cannot certify is set to ``inf`` and marked
-        uncertified; one left open (a non-positive H2 norm) goes to the
-        exact route, as in :meth:`__call__`.
+        and :meth:`_evaluate_chunk` step for step (the same products, maps,
+        solves and sum, so the same bits) and none of their general cases:
+        only element trees, no error bounds. A design the float route cannot
+        certify is set to ``inf`` and marked uncertified; one left open (a
+        non-positive H2 norm) goes to the exact route, as in :meth:`__call__`.
         """
         count = len(arr)
-        features, counts, combined, columns = self._plan(arr)
+        features, counts, maps = self._plan(arr)
         outer = _kernels().outer_monomials(arr, features, counts)  # the monomials of each slot, multiplied out
+        polys: dict[str, np.ndarray] = {}
         with np.errstate(over="ignore", invalid="ignore"):  # a design beyond float range is decided exactly
-            flat = outer @ combined
-        den = poly.trim(flat[:, columns["den"]])
+            for combined, columns in maps:
+                flat = outer @ combined
+                polys.update((name, poly.trim(flat[:, cols])) for name, cols in columns.items())
+        den = polys["den"]
         n = den.shape[1] - 1
-        num = np.zeros((count, 2, n))
-        for i, name in enumerate(("acceleration", "tyre_force")):
-            c = poly.trim(flat[:, columns[name]])
+        outputs = ["acceleration", "tyre_force"] + (["gap"] if (self.has_gap and self.with_jm_h2) else [])
+        outputs += ["deflection"] if self.with_ride else []
+        num = np.zeros((count, len(outputs), n))
+        for i, name in enumerate(outputs):
+            c = polys[name]
             if c.shape[-1] > n and c[:, n:].any():  # cannot happen for passive networks
                 raise ArithmeticError(f"{name} transfer function is not strictly proper")
             num[:, i, : min(n, c.shape[-1])] = c[:, :n]
         with np.errstate(all="ignore"):
             h2 = cast(np.ndarray, h2_squared(num, den))
+            if self.with_ride:  # J1_Wk: (N_acc Wn) / (D Wd), the weighting's own poles added
+                h2 = np.concatenate([h2, self._weighted(polys, den, False)[0]], axis=1)
             certified = routh_stable(den)
             uncertified = ~certified | np.isnan(h2).any(axis=1)
             certified[uncertified] = False
@@ -736,7 +746,11 @@ class BatchEvaluator:
             indices = self.road.h2_scale * np.sqrt(h2)
         result = {"J1": indices[:, 0], "J3": indices[:, 1]}
         if self.has_gap:
-            result["Jm"] = np.where(certified, self._jm(poly.trim(flat[:, columns["gap"]]), den), np.inf)
+            result["Jm"] = np.where(certified, self._jm(polys["gap"], den), np.inf)
+            if self.with_jm_h2:
+                result["Jm_H2"] = indices[:, 2]
+        if self.with_ride:
+            result["J2"], result["J1_Wk"] = indices[:, -2], indices[:, -1]
         finite = np.ones(count, dtype=bool)
         for value in result.values():
             finite &= np.isfinite(value)
@@ -748,6 +762,9 @@ class BatchEvaluator:
             J1=result["J1"],
             J3=result["J3"],
             Jm=result.get("Jm"),
+            Jm_H2=result.get("Jm_H2"),
+            J1_Wk=result.get("J1_Wk"),
+            J2=result.get("J2"),
             uncertified=uncertified,
             ill_conditioned=np.zeros(count, dtype=bool),
         )

@@ -206,24 +206,27 @@ def test_reject_fallback_matches_exact_where_certified():
 
 
 @pytest.mark.parametrize(
-    "layouts",
+    ("layouts", "extra"),
     [
-        {"strut": "III-7", "stator_bush": "III-5", "rotor_bush": "III-5"},
-        {"strut": "III-1", "rotor_bush": "III-8"},  # springs in parallel with the whole network: removable
-        {"stator_bush": "I-1"},
+        ({"strut": "III-7", "stator_bush": "III-5", "rotor_bush": "III-5"}, {}),
+        ({"strut": "III-1", "rotor_bush": "III-8"}, {"with_ride": True}),  # springs in parallel: removable
+        ({"stator_bush": "I-1"}, {"with_jm_h2": True}),
+        ({"strut": "III-4", "stator_bush": "III-2"}, {"with_ride": True, "with_jm_h2": True}),
+        ({"strut": "III-4*", "rotor_bush": "III-6*"}, {}),  # non-ideal inerters
     ],
 )
-def test_search_path_of_reject_gives_the_general_paths_bits(layouts):
+def test_search_path_of_reject_gives_the_general_paths_bits(layouts, extra):
     """An array given to a "reject" evaluator takes its own short path (BatchEvaluator._rejecting_chunk);
     a mapping of the same values takes the general one. Every index, flag and design agree to the bit:
-    random and corner designs, removed parallel springs (0) in some rows or in all of them, one row."""
+    random and corner designs, removed parallel springs (0) in some rows or in all of them, one row,
+    with and without Jm_H2 and the ride indices."""
     rng = np.random.default_rng(11)
-    fast = BatchEvaluator(layouts=layouts, fallback="reject")
+    fast = BatchEvaluator(layouts=layouts, fallback="reject", **extra)
     r = rng.random((300, len(fast.parameter_names)))
     u = np.where(rng.random(r.shape) < 0.3, np.round(r), r)  # about a third of the values at a bound
     cols = []
     for i, name in enumerate(fast.parameter_names):
-        lo, hi = OPTIMISER_BOUNDS[name[-1]]
+        lo, hi = OPTIMISER_BOUNDS[name.split(".")[1][0]]  # kp, cp: within the ranges of k and c
         cols.append(10 ** (lo + u[:, i] * (hi - lo)))
     X = np.column_stack(cols)
     removable = [i for i, name in enumerate(fast.parameter_names) if fast._removable_columns[i]]
