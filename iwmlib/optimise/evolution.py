@@ -5,9 +5,12 @@ distinct partners in a Python loop, one shuffle of the member indices
 each (``DifferentialEvolutionSolver._select_samples``). For the small
 populations of a search here that loop costs about as much as evaluating
 the population. :func:`differential_evolution` runs scipy's own solver,
-with that loop replaced by one compiled (Numba) loop that makes the same
-calls on the same generator, so every population, energy and result is
-bit for bit scipy's (``tests/optimise/test_evolution.py`` compares them).
+with that loop replaced by one compiled (Numba) loop that makes numpy's
+draws from the same bit generator (its own C functions, on its own
+state), so every population, energy and result is bit for bit scipy's
+(``tests/optimise/test_evolution.py`` compares them). The loop takes the
+bit generator's functions, not the ``Generator``: Numba compiles a loop
+over a ``Generator`` in about 35 s, which every fresh clone would pay.
 """
 
 from __future__ import annotations
@@ -24,26 +27,72 @@ COMPILED_STRATEGY = "randtobest1bin"
 
 
 @numba.njit(cache=True, nogil=True)
-def _draw_samples(rng, index: np.ndarray, candidates: np.ndarray, number: int) -> np.ndarray:  # pragma: no cover
-    """Each candidate's ``number`` partners, drawn as ``_select_samples`` draws them.
+def _interval(next32, next64, state, bound):  # pragma: no cover - compiled
+    """A uniform integer in [0, bound], drawn as numpy's ``random_interval`` draws it (masked rejection)."""
+    if bound == 0:
+        return 0
+    mask = np.uint64(bound)
+    for shift in (1, 2, 4, 8, 16, 32):
+        mask |= mask >> np.uint64(shift)
+    if bound <= 0xFFFFFFFF:
+        while True:
+            value = np.uint64(next32(state)) & mask
+            if value <= np.uint64(bound):
+                return np.int64(value)
+    while True:
+        value = np.uint64(next64(state)) & mask
+        if value <= np.uint64(bound):
+            return np.int64(value)
 
-    For each candidate in turn: shuffle ``index`` (in place, by the
-    generator ``rng``), then keep the first ``number`` of its first
-    ``number + 1`` entries that are not the candidate. Numba's
-    ``Generator.shuffle`` makes numpy's draws, so ``index`` and ``rng``
-    end in the state scipy's loop leaves them in.
-    """
+
+@numba.njit(cache=True, nogil=True)
+def _draw_with(next32, next64, state, index, candidates, number):  # pragma: no cover - compiled
+    """:func:`_draw_samples` on the bit generator's own functions and state."""
     top = min(number + 1, index.shape[0])
     width = min(number, index.shape[0] - 1)
     out = np.empty((candidates.shape[0], width), dtype=np.int64)
     for row in range(candidates.shape[0]):
-        rng.shuffle(index)
+        for i in range(index.shape[0] - 1, 0, -1):  # numpy's Generator.shuffle: Fisher-Yates from the top
+            j = _interval(next32, next64, state, i)
+            swap = index[i]
+            index[i] = index[j]
+            index[j] = swap
         kept = 0
         for j in range(top):
             if index[j] != candidates[row] and kept < width:
                 out[row, kept] = index[j]
                 kept += 1
     return out
+
+
+def _draw_samples(rng: np.random.Generator, index: np.ndarray, candidates: np.ndarray, number: int) -> np.ndarray:
+    """Each candidate's ``number`` partners, drawn as scipy's ``_select_samples`` draws them.
+
+    For each candidate in turn: shuffle ``index`` in place (numpy's
+    ``Generator.shuffle``: Fisher-Yates from the top, each swap partner
+    drawn by masked rejection from the generator's 32-bit outputs), then
+    keep the first ``number`` of its first ``number + 1`` entries that are
+    not the candidate. The compiled loop calls the bit generator's own C
+    functions on its own state, so ``index`` and ``rng`` end where scipy's
+    loop leaves them.
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        The solver's generator.
+    index : ndarray of int64
+        The member indices, shuffled in place.
+    candidates : ndarray of int64
+        The members that get partners.
+    number : int
+        Partners per candidate (fewer if the population is smaller).
+
+    Returns
+    -------
+    ndarray of int64, shape (len(candidates), min(number, len(index) - 1))
+    """
+    bits = rng.bit_generator.ctypes
+    return _draw_with(bits.next_uint32, bits.next_uint64, bits.state_address, index, candidates, number)
 
 
 @lru_cache(maxsize=1)
