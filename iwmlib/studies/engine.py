@@ -31,6 +31,7 @@ from ..optimise.methods import SCHEMA_VERSION, algorithm_settings
 from ..optimise.problem import INDEX_NAMES, Budget, Problem, problem_limits
 from ..optimise.space import design_from_record, start_point_from_record
 from ..optimise.verify import CROSSCHECK_RTOL, crosscheck, derived_fields, optimise
+from ..optimise.warm import compile_loops
 from ..parameters import VehicleParameters
 from ..road import Road
 from ..typecheck import check_type, type_problems
@@ -473,6 +474,7 @@ class Context:
                 elif len(todo) <= 1 or self.n_jobs == 1:
                     results = (_solve(i, tasks[i]) for i in todo)
                 else:
+                    compile_loops()  # here, once: else each new worker compiles the same loops (a fresh checkout)
                     # no memory-mapped arguments (the tasks are small): no temporary folder to clean up on Ctrl-C;
                     # workers that leave a Ctrl-C to this process
                     stack.enter_context(parallel_config(backend="loky", initializer=_ignore_interrupts))
