@@ -41,6 +41,9 @@ parse:
     - colon_fence
 
 html:
+  # no sphinx_multitoc_numbering: the table of contents is not numbered, and that extension alone
+  # does not declare itself safe for Sphinx's parallel build (iwmlib.book.sphinx_jobs)
+  use_multitoc_numbering: false
   use_edit_page_button: false
   use_repository_button: false
   use_issues_button: false

@@ -191,6 +191,8 @@ def _notebook_results_dir(results: Path, root: Path) -> str:
 def build_book(book_dir: Path, log=print, builder: str = "html", edition: str = "readers") -> None:
     """``jupyter-book build --all -W -n --keep-going`` in ``book_dir`` (no execution; every page rebuilt).
 
+    Sphinx runs on every core, at most two (:mod:`iwmlib.book.sphinx_jobs`).
+
     The book's MathJax and widget renderer are put in place first
     (:func:`iwmlib.book.assets.prepare`; CDNs if they cannot be had), and the
     data and script bundle of the live explorer page are written into the
@@ -204,8 +206,8 @@ def build_book(book_dir: Path, log=print, builder: str = "html", edition: str = 
         raise InputError(f"edition must be one of {', '.join(EDITIONS)}, got {edition!r}")
     book_assets.prepare(Path(book_dir) / book_assets.ASSETS_DIR, log=log)
     export_explorer(book_dir / "book" / "_static" / "live-explorer" / "generated" / "explorer-data.json")
-    exe = Path(sys.executable).with_name("jupyter-book")
-    command = [str(exe) if exe.exists() else (shutil.which("jupyter-book") or "jupyter-book")]
+    # jupyter-book's command line, with Sphinx reading and writing the pages on every core (at most 2)
+    command = [sys.executable, "-m", "iwmlib.book.sphinx_jobs", str(min(2, os.cpu_count() or 1))]
     # --all: a page that glues numbers from chapters (the reproducibility page) does not change itself
     # when only those chapters do, so an incremental Sphinx build would keep its old numbers
     command += ["build", "--all", "-W", "-n", "--keep-going", "--builder", builder, str(book_dir)]
