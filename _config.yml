@@ -41,9 +41,6 @@ parse:
     - colon_fence
 
 html:
-  # no sphinx_multitoc_numbering: the table of contents is not numbered, and that extension alone
-  # does not declare itself safe for Sphinx's parallel build (iwmlib.book.sphinx_jobs)
-  use_multitoc_numbering: false
   use_edit_page_button: false
   use_repository_button: false
   use_issues_button: false
@@ -70,7 +67,9 @@ sphinx:
   # sphinx_exercise: exercises and solutions (gated, so solutions hold executed code);
   # iwmlib.book.editions drops the solutions in the students' edition (make book-students).
   # sphinx.ext.autodoc + numpydoc + iwmlib.book.apidoc: the API reference (the part "Library").
+  # iwmlib.book.sphinx_jobs: Sphinx builds on both cores (see that module)
   extra_extensions:
+    - iwmlib.book.sphinx_jobs
     - iwmlib.book.assets
     - sphinx_exercise
     - iwmlib.book.editions

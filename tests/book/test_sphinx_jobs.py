@@ -34,8 +34,18 @@ def test_a_bad_job_count_is_refused(argv, capsys):
     assert "JOBS a positive integer" in capsys.readouterr().err
 
 
-def test_the_book_leaves_out_the_one_extension_not_safe_for_a_parallel_build():
+def test_the_extension_declares_multitoc_numbering_safe_and_the_book_loads_it():
+    class Extension:
+        parallel_read_safe = None
+        parallel_write_safe = True
+
+    class App:
+        extensions = {"sphinx_multitoc_numbering": Extension()}
+
+    app = App()
+    assert sphinx_jobs.setup(app) == {"parallel_read_safe": True, "parallel_write_safe": True}
+    assert app.extensions["sphinx_multitoc_numbering"].parallel_read_safe is True
     config = yaml.safe_load((chapters.project_root() / "_config.yml").read_text(encoding="utf-8"))
-    assert config["html"]["use_multitoc_numbering"] is False
+    assert "iwmlib.book.sphinx_jobs" in config["sphinx"]["extra_extensions"]
     toc = yaml.safe_load((chapters.project_root() / "_toc.yml").read_text(encoding="utf-8"))
-    assert all(part.get("numbered", False) is False for part in toc["parts"])  # so it would number nothing
+    assert all(part.get("numbered", False) is False for part in toc["parts"])  # it numbers nothing here
