@@ -40,6 +40,11 @@ parse:
     - amsmath
     - colon_fence
 
+# The PDF is printed by Chromium from the HTML pages (make pdf), not by LaTeX: no sphinx_jupyterbook_latex,
+# which also does not declare itself safe for Sphinx's parallel build (iwmlib.book.sphinx_jobs)
+latex:
+  use_jupyterbook_latex: false
+
 html:
   use_edit_page_button: false
   use_repository_button: false

@@ -191,7 +191,7 @@ def _notebook_results_dir(results: Path, root: Path) -> str:
 def build_book(book_dir: Path, log=print, builder: str = "html", edition: str = "readers") -> None:
     """``jupyter-book build --all -W -n --keep-going`` in ``book_dir`` (no execution; every page rebuilt).
 
-    Sphinx runs on every core, at most two (:mod:`iwmlib.book.sphinx_jobs`).
+    Sphinx runs in two processes per core (:mod:`iwmlib.book.sphinx_jobs`).
 
     The book's MathJax and widget renderer are put in place first
     (:func:`iwmlib.book.assets.prepare`; CDNs if they cannot be had), and the
@@ -206,8 +206,11 @@ def build_book(book_dir: Path, log=print, builder: str = "html", edition: str = 
         raise InputError(f"edition must be one of {', '.join(EDITIONS)}, got {edition!r}")
     book_assets.prepare(Path(book_dir) / book_assets.ASSETS_DIR, log=log)
     export_explorer(book_dir / "book" / "_static" / "live-explorer" / "generated" / "explorer-data.json")
-    # jupyter-book's command line, with Sphinx reading and writing the pages on every core (at most 2)
-    command = [sys.executable, "-m", "iwmlib.book.sphinx_jobs", str(min(2, os.cpu_count() or 1))]
+    # jupyter-book's command line, Sphinx reading and writing the pages in two processes per core: Sphinx
+    # splits the pages in alphabetical chunks, one per process, so smaller chunks spread the API pages
+    # (about half of the reading) over both cores (measured on 2 cores: 15.7 s, against 22.2 s with 2
+    # processes and 22.9 s with one; the same HTML, byte for byte)
+    command = [sys.executable, "-m", "iwmlib.book.sphinx_jobs", str(2 * (os.cpu_count() or 1))]
     # --all: a page that glues numbers from chapters (the reproducibility page) does not change itself
     # when only those chapters do, so an incremental Sphinx build would keep its old numbers
     command += ["build", "--all", "-W", "-n", "--keep-going", "--builder", builder, str(book_dir)]
