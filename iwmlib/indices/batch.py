@@ -129,6 +129,12 @@ class BatchIndices:
     error_bound: np.ndarray | None = None
 
 
+def _batch_indices(result: Mapping[str, np.ndarray], **flags: np.ndarray | None) -> BatchIndices:
+    """:class:`BatchIndices` of the indices by name ``result`` (J1, J3 and those computed) and the flags."""
+    names = ("Jm", "Jm_H2", "J1_Wk", "J2")
+    return BatchIndices(J1=result["J1"], J3=result["J3"], **{name: result.get(name) for name in names}, **flags)
+
+
 def _kernels():
     """The compiled loops (:mod:`iwmlib.indices.kernels`), imported at first use: Numba is not loaded
     by code that evaluates no batch (e.g. ``iwm indices``, one design by the exact route)."""
@@ -660,13 +666,8 @@ class BatchEvaluator:
                 f"by at most {bound:.1e}): see BatchIndices.ill_conditioned"
             )
             warnings.warn(IllConditionedWarning(message, int(ill.sum()), bound), stacklevel=2)
-        return BatchIndices(
-            J1=result["J1"],
-            J3=result["J3"],
-            Jm=result.get("Jm"),
-            Jm_H2=result.get("Jm_H2"),
-            J1_Wk=result.get("J1_Wk"),
-            J2=result.get("J2"),
+        return _batch_indices(
+            result,
             uncertified=uncertified if self.fallback == "reject" else None,
             ill_conditioned=ill,
             error_bound=error_bound if self.fallback == "exact" else None,
@@ -742,15 +743,7 @@ class BatchEvaluator:
             uncertified = ~certified | np.isnan(h2).any(axis=1)
             certified[uncertified] = False
             h2[uncertified] = np.inf
-            h2[certified & (h2 <= 0).any(axis=1)] = np.nan  # -> the exact route
-            indices = self.road.h2_scale * np.sqrt(h2)
-        result = {"J1": indices[:, 0], "J3": indices[:, 1]}
-        if self.has_gap:
-            result["Jm"] = np.where(certified, self._jm(polys["gap"], den), np.inf)
-            if self.with_jm_h2:
-                result["Jm_H2"] = indices[:, 2]
-        if self.with_ride:
-            result["J2"], result["J1_Wk"] = indices[:, -2], indices[:, -1]
+        result = self._named_indices(h2, certified, polys, den)
         finite = np.ones(count, dtype=bool)
         for value in result.values():
             finite &= np.isfinite(value)
@@ -758,13 +751,8 @@ class BatchEvaluator:
         if uncertain.any():
             by_slot = {slot: {sym: arr[:, col] for sym, col in cols} for slot, cols in self._columns_by_slot.items()}
             self._resolve(np.flatnonzero(uncertain), by_slot, result)
-        return BatchIndices(
-            J1=result["J1"],
-            J3=result["J3"],
-            Jm=result.get("Jm"),
-            Jm_H2=result.get("Jm_H2"),
-            J1_Wk=result.get("J1_Wk"),
-            J2=result.get("J2"),
+        return _batch_indices(
+            result,
             uncertified=uncertified,
             ill_conditioned=np.zeros(count, dtype=bool),
         )
@@ -811,13 +799,30 @@ class BatchEvaluator:
                             h2[r, -1] = h2_squared_exact(num_w[r], den_w[r])[0]
                     else:  # rounded coefficients may be unstable where the design is not: the exact route decides
                         h2[r] = rel[r] = np.nan
-            h2[certified & (h2 <= 0).any(axis=1)] = np.nan  # -> the exact route too
-            indices = self.road.h2_scale * np.sqrt(h2)
             if check:  # J = sqrt(h2): half the relative error of h2
                 bound = np.where(certified, 0.5 * rel.max(axis=1), np.nan) if rel.shape[1] else np.zeros(count)
                 ill = certified & (bound > ILL_CONDITIONED_RTOL)
             else:  # no error bound computed ("reject"): rel is 0, no design is ill-conditioned
                 bound, ill = np.where(certified, 0.0, np.nan), np.zeros(count, dtype=bool)
+        out = self._named_indices(h2, certified, polys, den)
+        out["uncertified"] = uncertified
+        out["ill_conditioned"] = ill
+        out["error_bound"] = bound
+        return out
+
+    def _named_indices(
+        self, h2: np.ndarray, certified: np.ndarray, polys: dict, den: np.ndarray
+    ) -> dict[str, np.ndarray]:
+        """The indices from the squared H2 norms ``h2`` (N, outputs) and the Eq. 6 sum, by name.
+
+        J1 [m/s^2], J3 [N], and as computed Jm and Jm_H2 [m], J2 [m] and
+        J1_Wk [m/s^2]. A certified design with a non-positive norm gets NaN
+        (left to the exact route; ``h2`` is changed in place); Jm is inf
+        where a design is not certified.
+        """
+        with np.errstate(all="ignore"):
+            h2[certified & (h2 <= 0).any(axis=1)] = np.nan  # -> the exact route
+            indices = self.road.h2_scale * np.sqrt(h2)
         out = {"J1": indices[:, 0], "J3": indices[:, 1]}
         if self.has_gap:
             out["Jm"] = np.where(certified, self._jm(polys["gap"], den), np.inf)
@@ -825,9 +830,6 @@ class BatchEvaluator:
                 out["Jm_H2"] = indices[:, 2]
         if self.with_ride:
             out["J2"], out["J1_Wk"] = indices[:, -2], indices[:, -1]
-        out["uncertified"] = uncertified
-        out["ill_conditioned"] = ill
-        out["error_bound"] = bound
         return out
 
     def _weighted(self, polys: dict, den: np.ndarray, check: bool) -> tuple[np.ndarray, ...]:
