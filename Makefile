@@ -7,6 +7,11 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
+# Numba keeps the compiled loops of iwmlib here, in the environment: they are compiled once, when the
+# environment is made (iwmlib.optimise.warm), not by every fresh clone's first build (about 15 s).
+# Numba recompiles a loop whose source changed.
+export NUMBA_CACHE_DIR := $(CURDIR)/$(VENV)/numba-cache
+
 PYTEST_ARGS ?=
 # two pytest-xdist workers; the modules that share a session object stay together (tests/conftest.py)
 PYTEST_JOBS ?= -n 2 --dist loadgroup
@@ -24,6 +29,7 @@ $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install -r requirements.txt
 	$(BIN)/pip install --no-deps -e .
+	$(BIN)/python -c "from iwmlib.optimise.warm import compile_loops; compile_loops()"
 	touch $@
 
 test: $(STAMP)
