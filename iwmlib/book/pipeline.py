@@ -389,6 +389,40 @@ def execute_chapters(
     return times
 
 
+def _studies_then_chapters(
+    chapters: Sequence[Chapter], parameters: Mapping[str, Mapping], chapters_dir: Path, *, jobs: int, log, **run
+) -> dict[str, float]:
+    """Compute the chapters' studies, then execute the chapters; wall time [s] per chapter.
+
+    The chapters that read no study (the concepts, the model, the explorer)
+    are executed one at a time beside the studies, from the start: they fill
+    the core the studies leave idle while the parent compiles or loads the
+    compiled loops and between studies, and the chapters' own phase then
+    ends with short chapters. Every chapter is run even if another fails;
+    the failures are raised together (:class:`ChapterFailed`).
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    beside = [ch for ch in chapters if not ch.studies]
+    after = [ch for ch in chapters if ch.studies]
+    times: dict[str, float] = {}
+    failed: list[str] = []
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        early = pool.submit(execute_chapters, beside, parameters, chapters_dir, jobs=1, log=log, **run)
+        compute_studies(after, parameters, root=run["root"], jobs=jobs, log=log)
+        try:
+            times.update(execute_chapters(after, parameters, chapters_dir, jobs=jobs, log=log, **run))
+        except ChapterFailed as exc:
+            failed.append(str(exc))
+        try:
+            times.update(early.result())
+        except ChapterFailed as exc:
+            failed.append(str(exc))
+    if failed:
+        raise ChapterFailed("; ".join(failed))
+    return {ch.stem: times[ch.stem] for ch in chapters if ch.stem in times}
+
+
 def longest_first(chapters: Sequence[Chapter], chapters_dir: Path) -> list[Chapter]:
     """The chapters in the order to start them so that the last ones to finish are short ones.
 
@@ -558,8 +592,7 @@ def reproduce(
         todo = [ch for ch in CHAPTERS if ch in selected or ch in missing]
     location = {} if results == root / "results" else {"results_dir": _notebook_results_dir(results, root)}
     params = {ch.stem: {"profile": profile, **location, **per_chapter.get(ch.stem, {})} for ch in todo}
-    compute_studies(todo, params, root=root, jobs=jobs, log=log)
-    times = execute_chapters(todo, params, chapters_dir, root=root, timeout=timeout, jobs=jobs, log=log)
+    times = _studies_then_chapters(todo, params, chapters_dir, root=root, timeout=timeout, jobs=jobs, log=log)
     if build and edition == "students":
         build_book(book_dir, log=log, edition=edition)
     elif build:
