@@ -279,7 +279,8 @@ def test_ctrl_c_during_a_parallel_run_is_one_line(tmp_path):
     import sys
     import time
 
-    command = [sys.executable, "-m", "iwmlib", "optimise", "all", "--results-dir", str(tmp_path)]
+    # the full profile's `all` (about 90 s): still running when interrupted (the quick one can end first)
+    command = [sys.executable, "-m", "iwmlib", "optimise", "all", "--profile", "full", "--results-dir", str(tmp_path)]
     command += ["--no-progress", "--jobs", "2"]
     process = subprocess.Popen(
         command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
