@@ -279,23 +279,23 @@ def test_ctrl_c_during_a_parallel_run_is_one_line(tmp_path):
     import sys
     import time
 
-    for attempt in range(3):  # the quick run can end between its first cached record and the signal: again
-        results = tmp_path / f"run{attempt}"
-        command = [sys.executable, "-m", "iwmlib", "optimise", "all", "--results-dir", str(results)]
-        command += ["--no-progress", "--jobs", "2"]
+    command = [sys.executable, "-m", "iwmlib", "optimise", "all", "--results-dir", str(tmp_path)]
+    command += ["--no-progress", "--jobs", "2"]
+    # as at a terminal, where SIGINT is not ignored: a shell ignores it in a background job, a child inherits
+    # that, and Python then installs no KeyboardInterrupt handler; a handled signal is reset on exec instead
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
         process = subprocess.Popen(
             command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True
         )
-        deadline = time.monotonic() + 60
-        while not any((results / "cache").glob("*.json")) and time.monotonic() < deadline:  # workers are running
-            time.sleep(0.05)
-        if process.poll() is None:
-            break
-        process.communicate()
-    assert process.poll() is None, "three quick runs each ended before they could be interrupted"
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    deadline = time.monotonic() + 60
+    while not any((tmp_path / "cache").glob("*.json")) and time.monotonic() < deadline:  # workers are running
+        time.sleep(0.2)
     os.killpg(process.pid, signal.SIGINT)  # as a terminal's Ctrl-C: the parent and its workers
     out, err = process.communicate(timeout=60)
     assert process.returncode == 130, (process.returncode, err)
     lines = [line for line in err.splitlines() if line.strip()]
     assert len(lines) == 1 and lines[0].startswith("iwm: interrupted"), err
-    assert os.path.isdir(results / "cache")
+    assert os.path.isdir(tmp_path / "cache")
