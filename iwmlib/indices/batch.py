@@ -404,13 +404,13 @@ class BatchEvaluator:
             self._columns_by_slot.setdefault(slot, []).append((sym, col))
         self._maps: dict[tuple, tuple[np.ndarray, dict[str, slice]]] = {}  # this evaluator's view of _COMBINED
         self._half_factors: dict[int, np.ndarray] = {}  # the Jm sum's scale and sign of each coefficient
-        # the search's own case, evaluated by :meth:`_rejecting_chunk`: element trees, J1, J3 (and Jm) only
+        # the search's own case, evaluated by :meth:`_rejecting_chunk`: element trees, no error bounds
         self._rejecting = fallback == "reject" and self._checked_at_once
         self._removable_at = [
-            (slot, tuple((sym, col) for sym, col in self._columns_by_slot[slot] if sym in self._removable[slot]))
+            tuple((sym, col) for sym, col in self._columns_by_slot[slot] if sym in self._removable[slot])
             for slot in self.trees
         ]
-        self._plans: dict[tuple, tuple] = {}  # zero pattern -> (monomial columns per slot, combined map)
+        self._plans: dict[tuple, tuple] = {}  # zero pattern -> (monomial columns, their counts per slot, maps)
 
     #: Designs evaluated together; bounds the memory of the work arrays
     #: (the outer product of the slots' features and the polynomials).
@@ -442,8 +442,7 @@ class BatchEvaluator:
                 raise ValueError(
                     f"expected an array of shape (N, {len(self.parameter_names)}) with columns {self.parameter_names}"
                 )
-            for slot, columns in self._columns_by_slot.items():
-                out[slot] = {sym: arr[:, col] for sym, col in columns}
+            out = self._column_views(arr)
             if self._checked_at_once and self._valid_columns(arr):  # else the checks below say what is wrong
                 return out, len(arr)
         for slot, vals in out.items():
@@ -502,6 +501,10 @@ class BatchEvaluator:
             num, den = arr[:, columns[:3]], arr[:, columns[3:]]
             ok &= is_positive_real_biquadratic(num, den) & biquadratic_in_range(num, den)
         return ok
+
+    def _column_views(self, arr: np.ndarray) -> dict[str, dict[str, np.ndarray]]:
+        """``{slot: {symbol: column of arr}}`` of an (N, P) array of element values (views, no copies)."""
+        return {slot: {sym: arr[:, col] for sym, col in cols} for slot, cols in self._columns_by_slot.items()}
 
     def _valid_columns(self, arr: np.ndarray) -> bool:
         """True if every value of an (N, P) array passes the checks of :class:`~iwmlib.networks.Absorber`."""
@@ -684,22 +687,20 @@ class BatchEvaluator:
         columns (the ride outputs' second, with ``with_ride``).
         """
         zeros = tuple(
-            frozenset(sym for sym, col in removable if not arr[:, col].any()) for _, removable in self._removable_at
+            frozenset(sym for sym, col in removable if not arr[:, col].any()) for removable in self._removable_at
         )
         plan = self._plans.get(zeros)
         if plan is None:
-            by_slot = {slot: {sym: arr[:, col] for sym, col in cols} for slot, cols in self._columns_by_slot.items()}
-            parts = [self._slot_features(slot, by_slot, len(arr)) for slot in self._polys["slots"]]
+            slots = self._polys["slots"]
+            parts = [self._slot_features(slot, self._column_views(arr), len(arr)) for slot in slots]
             keys = tuple(part[2] for part in parts)
             maps = [self._combined_map(keys, parts, None)]
             if self.with_ride:
                 maps.append(self._combined_map(keys, parts, _RIDE_OUTPUTS))
             features: list[int] = []
             counts: list[int] = []
-            for slot in self._polys["slots"]:
-                names: tuple[str, ...] = ()
-                if slot in self.trees:
-                    names = self._weights_cache[(slot, self._tree_keys[slot], zeros[list(self.trees).index(slot)])][0]
+            for slot, key in zip(slots, keys):  # a variable slot's key names its monomials in the weights cache
+                names: tuple[str, ...] = self._weights_cache[key][0] if slot in self.trees else ()
                 column_of = dict(self._columns_by_slot.get(slot, ()))
                 features += [column_of[name] for name in names]
                 counts.append(len(names))
@@ -749,8 +750,7 @@ class BatchEvaluator:
             finite &= np.isfinite(value)
         uncertain = ~finite & ~uncertified
         if uncertain.any():
-            by_slot = {slot: {sym: arr[:, col] for sym, col in cols} for slot, cols in self._columns_by_slot.items()}
-            self._resolve(np.flatnonzero(uncertain), by_slot, result)
+            self._resolve(np.flatnonzero(uncertain), self._column_views(arr), result)
         return _batch_indices(
             result,
             uncertified=uncertified,

@@ -1,4 +1,4 @@
-"""scipy's differential evolution with its per-member sample draws compiled: the same draws, the same result.
+"""scipy's differential evolution, its sample draws compiled and its acceptance vectorised: the same result.
 
 In its vectorised, deferred form, scipy's solver draws each member's five
 distinct partners in a Python loop, one shuffle of the member indices
@@ -102,7 +102,8 @@ def _solver_class():
     from scipy.optimize._differentialevolution import DifferentialEvolutionSolver
 
     class CompiledDrawsSolver(DifferentialEvolutionSolver):
-        """``_mutate_many`` of scipy 1.17 for ``randtobest1bin``, its sample loop compiled."""
+        """scipy 1.17's solver: ``_mutate_many`` for ``randtobest1bin`` with its sample loop compiled, and
+        ``__next__`` with its acceptance vectorised where that is exact."""
 
         def _mutate_many(self, candidates):
             rng = self.random_number_generator
@@ -136,8 +137,7 @@ def _solver_class():
                 raise StopIteration
             trial_pop = self._mutate_many(np.arange(self.num_population_members))
             self._ensure_constraint(trial_pop)
-            trial_energies = np.full(self.num_population_members, np.inf)
-            trial_energies[:] = self._calculate_population_energies(trial_pop)
+            trial_energies = self._calculate_population_energies(trial_pop)
             accepted = trial_energies <= self.population_energies
             self.population = np.where(accepted[:, np.newaxis], trial_pop, self.population)
             self.population_energies = np.where(accepted, trial_energies, self.population_energies)
