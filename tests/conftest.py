@@ -43,6 +43,7 @@ SHARED_SESSION_GROUPS = {
         "test_sensitivity",
         "test_strut",
         "test_studies",
+        "test_trust",
     ),
 }
 

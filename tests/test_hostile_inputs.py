@@ -137,7 +137,9 @@ def test_unreadable_cache_files_are_reported(strut_run, tmp_path, content):
 def test_a_verified_file_is_read_without_re_evaluation_only_while_unchanged(strut_run, tmp_path, monkeypatch):
     """The ledger: a second process trusts a file's bytes only if their digest is the one verified."""
     import iwmlib.studies.engine as engine
+    import iwmlib.studies.trust as trust
 
+    monkeypatch.setattr(trust, "read_trusted", lambda *args: None)  # the ledger alone: every run runs
     results = _copy(strut_run[0], tmp_path)
     quick_run("strut", results)  # verifies every file and writes the ledger
     assert list((results / "cache" / "verified").glob("*.json"))

@@ -273,6 +273,8 @@ def compute_studies(
     """
     from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 
+    from threadpoolctl import threadpool_limits
+
     from ..studies import CATALOGUE, study_closure
 
     nodes: dict[str, tuple[str, Any, dict]] = {}  # key -> (study, run, options)
@@ -306,8 +308,11 @@ def compute_studies(
     done: set[str] = set()
     failed: set[str] = set()
     running: dict = {}
-    # one capture for all the threads (warnings' filters are process-wide): the pages explain them
-    with warnings.catch_warnings(record=True) as caught, ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+    # one capture for all the threads (warnings' filters are process-wide): the pages explain them; one BLAS
+    # thread, as the optimisers and the chapters evaluate (iwmlib.book.run.one_blas_thread): the same bits whatever
+    # another thread's optimisation sets meanwhile
+    blas = threadpool_limits(limits=1, user_api="blas")
+    with warnings.catch_warnings(record=True) as caught, blas, ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         warnings.simplefilter("always")
         while len(done) + len(failed) < len(nodes):
             for key in order:

@@ -41,7 +41,16 @@ from .plots.style import use_book_style
 from .provenance import provenance, provenance_table
 from .tables import Table
 
-__all__ = ["PROFILES", "Run", "setup", "resolve_results_dir", "glue", "glue_all", "check_layouts"]
+__all__ = [
+    "PROFILES",
+    "Run",
+    "setup",
+    "one_blas_thread",
+    "resolve_results_dir",
+    "glue",
+    "glue_all",
+    "check_layouts",
+]
 
 #: Optimisation profiles a notebook accepts.
 PROFILES = studies.PROFILES
@@ -380,12 +389,27 @@ def check_layouts(layouts: Any) -> tuple[str, ...] | None:
     return tuple(layouts) or None
 
 
+def one_blas_thread() -> None:
+    """Hold numpy's and scipy's BLAS to one thread in this process, from now on.
+
+    The optimisers evaluate in one BLAS thread
+    (:func:`iwmlib.optimise.optimise`); a matrix product of several threads
+    can round differently in the last bit (seen: Jm_H2 of a lightly damped
+    design, one unit in the last place), so the pages and the book's study
+    runs evaluate as they do, on every machine.
+    """
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(limits=1, user_api="blas")
+
+
 def setup(namespace: Mapping[str, Any], check: bool = True, **extra: Any) -> Run:
     """The one setup call of a chapter: check its parameters, set the figure style, return the :class:`Run`.
 
     Also validates a chapter's ``layouts`` parameter (if it declares one:
     layout names; empty for the profile's set), which :meth:`Run.study`
-    then uses, and glues ``profile_note`` (:attr:`Run.paper_note`).
+    then uses, and glues ``profile_note`` (:attr:`Run.paper_note`). The
+    page's linear algebra runs in one BLAS thread (:func:`one_blas_thread`).
 
     Parameters
     ----------
@@ -403,6 +427,7 @@ def setup(namespace: Mapping[str, Any], check: bool = True, **extra: Any) -> Run
     warnings.formatwarning = one_line_warning  # no file paths of this machine in the chapter
     warnings.simplefilter("always")  # every warning reaches the page's note, counted ...
     warnings.showwarning = run.capture_warnings  # ... and none is printed on the page
+    one_blas_thread()
     use_book_style()
     glue("profile_note", run.paper_note)
     return run

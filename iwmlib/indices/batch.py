@@ -40,7 +40,6 @@ maps the outer product of those coefficients to all output coefficients.
 from __future__ import annotations
 
 import math
-import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import lru_cache
@@ -67,7 +66,7 @@ from ..networks import (
 from ..quantities import ELEMENT_RANGE, SLOTS
 from ..road import Road
 from ..weighting import wk_polynomials
-from .definitions import IllConditionedWarning, jm_grid, jm_step
+from .definitions import IllConditionedWarning, jm_grid, jm_step, warn_or_note
 from .exact import exact_indices
 from .rational import h2_squared_exact, is_hurwitz, multilinear_transfer_polynomials
 
@@ -620,7 +619,7 @@ class BatchEvaluator:
         widths = {name: poly.trim(combined[:, cols]).shape[-1] for name, cols in columns.items()}
         return combined, {name: slice(cols.start, cols.start + widths[name]) for name, cols in columns.items()}
 
-    def __call__(self, values) -> BatchIndices:
+    def __call__(self, values, noted: list[Warning] | None = None) -> BatchIndices:
         """Indices of the batch.
 
         Parameters
@@ -629,6 +628,12 @@ class BatchEvaluator:
             Either columns in the order of :attr:`parameter_names`, or
             ``{slot: {symbol: array}}``; stiffness [N/m], damping [N s/m],
             inertance [kg].
+        noted : list, optional
+            Where the warnings of this call (:class:`IllConditionedWarning`,
+            ``RuntimeWarning``) are appended, as warning instances, instead
+            of being raised: kept as data, they do not depend on the
+            process's warning filters (a study's run stores them,
+            :func:`iwmlib.studies.run_study`).
 
         Returns
         -------
@@ -641,7 +646,7 @@ class BatchEvaluator:
             arr = arr[None, :] if arr.ndim == 1 else arr
             if arr.ndim == 2 and arr.shape[1] == len(self.parameter_names) and len(arr) <= self.chunk_size:
                 if self._valid_columns(arr):  # else the checks of _values_by_slot say what is wrong
-                    return self._rejecting_chunk(arr)
+                    return self._rejecting_chunk(arr, noted)
         by_slot, count = self._values_by_slot(values)
         keys = ["J1", "J3"] + (["Jm"] if self.has_gap else []) + (["Jm_H2"] if self.has_gap and self.with_jm_h2 else [])
         keys += ["J1_Wk", "J2"] if self.with_ride else []
@@ -660,7 +665,7 @@ class BatchEvaluator:
         error_bound = result.pop("error_bound")
         uncertain = ~np.isfinite(np.column_stack(list(result.values()))).all(axis=1) & ~uncertified
         if uncertain.any():
-            self._resolve(np.flatnonzero(uncertain), by_slot, result)
+            self._resolve(np.flatnonzero(uncertain), by_slot, result, noted)
         if ill.any():
             bound = float(np.max(error_bound[ill]))
             message = (
@@ -668,7 +673,7 @@ class BatchEvaluator:
                 f"coefficients may change J1, J3 or Jm_H2 by more than {ILL_CONDITIONED_RTOL:g} (relative; "
                 f"by at most {bound:.1e}): see BatchIndices.ill_conditioned"
             )
-            warnings.warn(IllConditionedWarning(message, int(ill.sum()), bound), stacklevel=2)
+            warn_or_note(IllConditionedWarning(message, int(ill.sum()), bound), noted, stacklevel=3)
         return _batch_indices(
             result,
             uncertified=uncertified if self.fallback == "reject" else None,
@@ -708,7 +713,7 @@ class BatchEvaluator:
             self._plans[zeros] = plan
         return plan
 
-    def _rejecting_chunk(self, arr: np.ndarray) -> BatchIndices:
+    def _rejecting_chunk(self, arr: np.ndarray, noted: list[Warning] | None = None) -> BatchIndices:
         """The indices of valid element values ``arr`` (N, P), N at most :attr:`chunk_size`, for ``"reject"``.
 
         The search's evaluation, with the arithmetic of :meth:`_polynomials`
@@ -750,7 +755,7 @@ class BatchEvaluator:
             finite &= np.isfinite(value)
         uncertain = ~finite & ~uncertified
         if uncertain.any():
-            self._resolve(np.flatnonzero(uncertain), self._column_views(arr), result)
+            self._resolve(np.flatnonzero(uncertain), self._column_views(arr), result, noted)
         return _batch_indices(
             result,
             uncertified=uncertified,
@@ -881,7 +886,9 @@ class BatchEvaluator:
         total = _kernels().jm_sums(*halves, self._x)
         return np.sqrt(2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step * total)
 
-    def _resolve(self, rows: np.ndarray, by_slot, result: dict[str, np.ndarray]) -> None:
+    def _resolve(
+        self, rows: np.ndarray, by_slot, result: dict[str, np.ndarray], noted: list[Warning] | None = None
+    ) -> None:
         """Decide the designs left open by the exact route, and warn about unstable ones (inf).
 
         These are the designs whose rounded coefficients an exact Routh test
@@ -905,6 +912,5 @@ class BatchEvaluator:
             if not stable:
                 unstable.append(r)
         if unstable:
-            warnings.warn(
-                f"{len(unstable)} design(s) not asymptotically stable: indices set to inf", RuntimeWarning, stacklevel=3
-            )
+            message = f"{len(unstable)} design(s) not asymptotically stable: indices set to inf"
+            warn_or_note(RuntimeWarning(message), noted, stacklevel=4)

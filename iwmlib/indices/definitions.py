@@ -24,6 +24,7 @@ This module holds the definitions (the Jm grid and sum, the result type);
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -41,6 +42,14 @@ __all__ = [
     "StateSpaceAccuracyWarning",
     "IllConditionedWarning",
 ]
+
+
+def warn_or_note(warning: Warning, noted: list[Warning] | None, stacklevel: int) -> None:
+    """Raise ``warning`` (``stacklevel`` as :func:`warnings.warn` counts it from here), or append it to ``noted``."""
+    if noted is None:
+        warnings.warn(warning, stacklevel=stacklevel)
+    else:
+        noted.append(warning)
 
 
 class IllConditionedWarning(RuntimeWarning):

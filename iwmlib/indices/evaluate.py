@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import warnings
 from functools import lru_cache
 
 import numpy as np
@@ -10,7 +9,7 @@ import numpy as np
 from ..model import Design, LumpedModel, iwm_model
 from ..road import Road
 from .batch import BatchEvaluator
-from .definitions import Indices, StateSpaceAccuracyWarning
+from .definitions import Indices, StateSpaceAccuracyWarning, warn_or_note
 from .exact import exact_indices
 from .statespace import state_space_report
 
@@ -20,12 +19,17 @@ __all__ = ["evaluate", "default_indices", "METHODS"]
 METHODS: tuple[str, ...] = ("polynomial", "exact", "state-space")
 
 
+#: The warning of an unstable design.
+_UNSTABLE = "design is not asymptotically stable: indices are infinite"
+
+
 def evaluate(
     design: Design | None = None,
     model: LumpedModel | None = None,
     road: Road | None = None,
     jm_omega: np.ndarray | None = None,
     method: str = "polynomial",
+    noted: list[Warning] | None = None,
 ) -> Indices:
     """Indices of one design, in closed form (no quadrature).
 
@@ -57,6 +61,11 @@ def evaluate(
         :class:`StateSpaceAccuracyWarning` and returns the polynomial
         route's (exact) value instead, so a cross-check then agrees by
         construction.
+    noted : list, optional
+        Where this evaluation's warnings are appended (warning instances)
+        instead of being raised: as data, they do not depend on the
+        process's warning filters or on other threads (a study keeps them
+        with its stored run).
 
     Returns
     -------
@@ -85,22 +94,21 @@ def evaluate(
     if method == "exact":
         indices, stable = exact_indices(design, model, road, jm_omega)
         if not stable:
-            warnings.warn("design is not asymptotically stable: indices are infinite", RuntimeWarning, stacklevel=2)
+            warn_or_note(RuntimeWarning(_UNSTABLE), noted, stacklevel=3)
         return indices
     if method == "state-space":
         report = state_space_report(design, model, road, jm_omega)
         if report.reliable:
             if np.isinf(report.indices.J1):
-                warnings.warn("design is not asymptotically stable: indices are infinite", RuntimeWarning, stacklevel=2)
+                warn_or_note(RuntimeWarning(_UNSTABLE), noted, stacklevel=3)
             return report.indices
-        warnings.warn(
+        message = (
             f"the state-space route cannot vouch for this design ({report.reason}); "
-            "returning the exact value of the polynomial route instead",
-            StateSpaceAccuracyWarning,
-            stacklevel=2,
+            "returning the exact value of the polynomial route instead"
         )
+        warn_or_note(StateSpaceAccuracyWarning(message), noted, stacklevel=3)
     values = {slot: design[slot].values for slot in model.slots}
-    res = _evaluator(model, tuple(design[slot].tree for slot in model.slots), road, jm_omega)(values)
+    res = _evaluator(model, tuple(design[slot].tree for slot in model.slots), road, jm_omega)(values, noted)
 
     def optional(arr):
         return None if arr is None else float(arr[0])

@@ -19,7 +19,7 @@ import os
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, cast
+from typing import Any
 
 from .._validation import check_jobs, check_seed
 from ..optimise import METHODS
@@ -31,8 +31,9 @@ from .cluster import check_dask, dask_from_env
 from .common import PARETO_FREE, Study  # noqa: F401 (PARETO_FREE: imported from here by benchmarks)
 from .engine import Context, run_inputs
 from .profiles import PROFILE_SETTINGS, PROFILES, Profile, check_layouts
-from .schema import AnyRecord, StudyRecord
-from .store import read_run, run_key, run_path, write_run
+from .schema import AnyRecord
+from .store import read_run, run_key, run_path
+from .trust import run_or_read
 
 __all__ = [
     "Study",
@@ -218,17 +219,14 @@ class RunSpec:
         return cls(name, *inputs, dask=ctx.dask, n_jobs=ctx.n_jobs, progress=ctx.progress)
 
 
-def _run(spec: RunSpec) -> Sequence[AnyRecord]:
-    """Run (or resume, or read from the cache) the run ``spec``, its dependencies first, and store it."""
+def _run(spec: RunSpec) -> tuple[Sequence[AnyRecord], dict[str, str]]:
+    """Run (or resume, or read: :func:`~iwmlib.studies.trust.run_or_read`) the run ``spec``, and store it.
+
+    Returns the records and the cache files read (key -> SHA-256).
+    """
     ctx = spec.context()
-    # a path that cannot be a directory fails here, not after the work
-    ctx.results_dir.mkdir(parents=True, exist_ok=True)
-    # every dependency is a study of optimisation records (StudyRecord and its extensions)
-    records = CATALOGUE[spec.name].run(ctx, lambda name: cast("list[StudyRecord]", _run(RunSpec.dependency(ctx, name))))
-    ctx.record_ledger()
-    ctx.report_recomputed()
-    write_run(ctx.results_dir, spec.name, run_inputs(ctx), records)
-    return records
+    ctx.results_dir.mkdir(parents=True, exist_ok=True)  # a path that cannot be a directory fails here, not later
+    return run_or_read(ctx, CATALOGUE[spec.name].run, lambda name: _run(RunSpec.dependency(ctx, name)))
 
 
 def run_study(
@@ -279,7 +277,8 @@ def run_study(
     inputs: dict[str, Any] = dict(
         params=params, road=road, method=method, seed=seed, results_dir=results_dir, layouts=layouts
     )
-    return list(_run(RunSpec(name, profile, **inputs, options=options, dask=dask, n_jobs=n_jobs, progress=progress)))
+    spec = RunSpec(name, profile, **inputs, options=options, dask=dask, n_jobs=n_jobs, progress=progress)
+    return list(_run(spec)[0])
 
 
 def load_study(

@@ -270,9 +270,11 @@ def cache_problem(record: Any, task: Task, key: str, default: Mapping[str, float
         for slot, layout in problem.network_layouts.items():
             if design[slot].name != layout:
                 return f"its {slot} is not a {layout}"
-    with warnings.catch_warnings():  # the record keeps what its computation warned about
-        warnings.simplefilter("ignore", IllConditionedWarning)
-        indices = evaluate(design, iwm_model(problem.params), problem.road).as_dict()
+    noted: list[Warning] = []  # the record keeps what its computation warned about
+    indices = evaluate(design, iwm_model(problem.params), problem.road, noted=noted).as_dict()
+    for warning in noted:
+        if not isinstance(warning, IllConditionedWarning):
+            warnings.warn(warning, stacklevel=2)
     for name, value in indices.items():
         if value is not None and not _close(record.get(name), value):
             return f"its {name} is not that of its design"
@@ -371,6 +373,11 @@ class Context:
         Run the optimisations on this Dask cluster (``"local"``, an address
         such as ``"tcp://HOST:PORT"``, or a client; see
         :mod:`~iwmlib.studies.cluster`) instead of joblib's processes.
+    noted : list
+        What the study's own computations (outside the optimisations)
+        warned about, as warning instances in order: the study passes it
+        on (``evaluate(..., noted=ctx.noted)``), and the run keeps it with
+        its stored records (:func:`iwmlib.studies.run_study`).
     """
 
     name: str
@@ -388,6 +395,7 @@ class Context:
     profile: Profile = field(init=False)
     recomputed: list = field(init=False, default_factory=list)
     verified: dict = field(init=False, default_factory=dict)
+    noted: list = field(init=False, default_factory=list)
 
     def __post_init__(self) -> None:
         self.profile = PROFILE_SETTINGS[self.profile_name]

@@ -85,8 +85,8 @@ def _bound_result(
     objective, slots, _ = BOUND_PROBLEMS[name]
     model = iwm_model(ctx.params)
     converted = _as_biquadratic(layout, slots)
-    as_layout = evaluate(design_from_record(layout), model, ctx.road).as_dict()
-    as_biquadratic = evaluate(converted, model, ctx.road).as_dict()
+    as_layout = evaluate(design_from_record(layout), model, ctx.road, noted=ctx.noted).as_dict()
+    as_biquadratic = evaluate(converted, model, ctx.road, noted=ctx.noted).as_dict()
     check = max(abs(as_biquadratic[i] / as_layout[i] - 1.0) for i in ("J1", "J3", "Jm"))
     searched = index_value(record, objective) if record["fallback"] is None and record["feasible"] else None
     out: dict[str, Any] = dict(record)
@@ -148,7 +148,7 @@ def _snapped(ctx: Context, record: Mapping, slots: Sequence[str], bound: float) 
             if done != trial:
                 continue
             candidate = design.replace(**{slot: biquadratic_absorber(num, den)})
-            indices = evaluate(candidate, model, ctx.road).as_dict()
+            indices = evaluate(candidate, model, ctx.road, noted=ctx.noted).as_dict()
             if all(indices[i] <= v for i, v in limits.items()) and indices[objective] <= bound * (1.0 + SNAP_RTOL):
                 design, value, zeroed[slot] = candidate, indices[objective], trial
     chosen = design.as_record()

@@ -176,7 +176,7 @@ def _evaluated(ctx: Context, record: Mapping, headline: str, name: str, parasiti
     """``record``'s design with non-ideal inerters, evaluated against the record's own limits (no optimisation)."""
     objective, _, slots = HEADLINES[headline]
     design = _nonideal_design(record, slots, parasitics)
-    values = evaluate(design, iwm_model(ctx.params), ctx.road).as_dict()
+    values = evaluate(design, iwm_model(ctx.params), ctx.road, noted=ctx.noted).as_dict()
     limits = {k: v for k, v in record["limits"].items() if v is not None}
     evaluated: dict[str, Any] = {
         **{k: record[k] for k in ("case", "objective", "default")},

@@ -21,6 +21,7 @@ from ..realisation import state_space
 from ..road import Road
 from .common import PARETO_FREE, Dependency, Study, check_comfort
 from .engine import Context, default_record, run_inputs, start_point
+from .ledger import content_digest
 from .profiles import PROFILE_SETTINGS, ROBUSTNESS_SETTINGS, Profile
 from .records import (
     BUSHES,
@@ -141,9 +142,12 @@ def _may_match_benchmark(indices: Mapping[str, float]) -> bool:
     )
 
 
-def _eq7_consistent(params: VehicleParameters, road: Road) -> bool:
-    """Whether the default design of ``params`` reproduces Eq. 7 at two digits (polynomial route)."""
-    return matches_benchmark(evaluate(Design(), iwm_model(params), road).as_dict())
+def _eq7_consistent(params: VehicleParameters, road: Road, noted: list[Warning]) -> bool:
+    """Whether the default design of ``params`` reproduces Eq. 7 at two digits (polynomial route).
+
+    The evaluation's warnings are appended to ``noted``.
+    """
+    return matches_benchmark(evaluate(Design(), iwm_model(params), road, noted=noted).as_dict())
 
 
 def _robustness_vehicles(ctx: Context) -> list[tuple[VehicleDraw, str, bool]]:
@@ -154,7 +158,10 @@ def _robustness_vehicles(ctx: Context) -> list[tuple[VehicleDraw, str, bool]]:
     polynomial route; at most ``candidates`` are tried. Which draws the
     search kept is cached under a key of its inputs (the search takes
     seconds); on a read, the draws are drawn again and every kept one is
-    confirmed again by the polynomial route.
+    confirmed again by the polynomial route. What the evaluations of the
+    kept draws warned about goes to ``ctx.noted`` (on a search, only the
+    draws kept: as on a read), and the file of the kept draws to
+    ``ctx.verified``.
     """
     opts = ctx.options
     n = opts["vehicles"]
@@ -163,14 +170,19 @@ def _robustness_vehicles(ctx: Context) -> list[tuple[VehicleDraw, str, bool]]:
         return draw_vehicles(count, opts["span"], opts["draw_seed"], ctx.params, opts["unsprung_total"])
 
     base = VehicleDraw(0, ctx.params, {})
-    out = [(base, "nominal", _eq7_consistent(ctx.params, ctx.road))]
-    out += [(d, "random", _eq7_consistent(d.params, ctx.road)) for d in stream(n)]
+    out = [(base, "nominal", _eq7_consistent(ctx.params, ctx.road, ctx.noted))]
+    out += [(d, "random", _eq7_consistent(d.params, ctx.road, ctx.noted)) for d in stream(n)]
     key = cache_key({"robustness_eq7_draws": run_inputs(ctx), "prefilter_rtol": _EQ7_PREFILTER_RTOL})
     kept = ctx.cache.get(key)
     if isinstance(kept, list) and kept and all(isinstance(i, int) and i > n for i in kept):
         draws = stream(max(kept))
         found: list[VehicleDraw] = [draws[i - 1] for i in kept]
-        if len(found) == min(opts["consistent"], len(kept)) and all(_eq7_consistent(d.params, ctx.road) for d in found):
+        noted: list[Warning] = []
+        if len(found) == min(opts["consistent"], len(kept)) and all(
+            _eq7_consistent(d.params, ctx.road, noted) for d in found
+        ):
+            ctx.noted += noted
+            _note_file(ctx, key)
             return out + [(d, "eq7", True) for d in found]
     found = []
     tried = 0
@@ -178,12 +190,23 @@ def _robustness_vehicles(ctx: Context) -> list[tuple[VehicleDraw, str, bool]]:
         chunk = min(_EQ7_CHUNK, opts["candidates"] - tried)
         for draw in stream(n + tried + chunk)[n + tried :]:
             if len(found) < opts["consistent"] and _may_match_fast(draw.params, ctx.road):
-                if _eq7_consistent(draw.params, ctx.road):
+                noted = []
+                if _eq7_consistent(draw.params, ctx.road, noted):
                     found.append(draw)
+                    ctx.noted += noted
         tried += chunk
     if found:
         ctx.cache.put(key, [d.index for d in found])
+        _note_file(ctx, key)
     return out + [(d, "eq7", True) for d in found]
+
+
+def _note_file(ctx: Context, key: str) -> None:
+    """Note the cache file ``key`` (read or written by the run) in ``ctx.verified``, by its SHA-256."""
+    try:
+        ctx.verified[key] = content_digest(ctx.cache.path(key).read_bytes())
+    except OSError:
+        pass
 
 
 def _may_match_fast(params: VehicleParameters, road: Road) -> bool:

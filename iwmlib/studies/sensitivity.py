@@ -113,7 +113,7 @@ def _sensitivity_case(ctx: Context, case: str, record: StudyRecord, slot: str, i
         if symbol == axes[1]:
             scale = scale * cols_f
         columns.append(absorber.values[symbol] * scale.ravel())
-    result = evaluator(np.column_stack(columns))
+    result = evaluator(np.column_stack(columns), ctx.noted)
     shape = rows_f.shape
     grids = {name: getattr(result, name).reshape(shape).tolist() for name in ("J1", "J3", "Jm")}
     grid = np.array(grids[index])

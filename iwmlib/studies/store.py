@@ -5,7 +5,8 @@ is a hash of the run's inputs (:func:`~iwmlib.studies.engine.run_inputs`: study,
 road, optimiser method, seed, layouts and the optimiser's fixed settings).
 Runs with other inputs therefore sit side by side and never replace each
 other, and a reader asks for exactly the run it wants. Each file holds a
-header (schema, study, key, inputs) and the records; :func:`read_run`
+header (schema, study, key, inputs), what the run's own computations warned
+about (:func:`warning_entries`) and the records; :func:`read_run`
 checks the header against what was asked, :func:`list_runs` lists what is
 stored. A file whose content would not change is not rewritten, so a
 results directory that is read-only works when everything is cached.
@@ -14,6 +15,7 @@ results directory that is read-only works when everything is cached.
 from __future__ import annotations
 
 import json
+import math
 import os
 import warnings
 from collections.abc import Mapping, Sequence
@@ -24,7 +26,17 @@ from typing import Any
 from ..cache import atomic_write_json, cache_key, read_json, to_jsonable
 from .schema import RECORD_SCHEMA, AnyRecord, from_json, to_json
 
-__all__ = ["RunInfo", "run_key", "run_path", "write_run", "read_run", "list_runs"]
+__all__ = [
+    "RunInfo",
+    "run_key",
+    "run_path",
+    "write_run",
+    "read_run",
+    "read_stored",
+    "list_runs",
+    "warning_entries",
+    "as_warning",
+]
 
 
 def run_key(inputs: Mapping[str, Any]) -> str:
@@ -56,18 +68,88 @@ def run_path(results_dir: str | os.PathLike, study: str, key: str) -> Path:
     return Path(results_dir) / study / f"{key}.json"
 
 
-def _content(study: str, inputs: Mapping[str, Any], records: Sequence[Mapping]) -> dict:
+def _content(study: str, inputs: Mapping[str, Any], records: Sequence[Mapping], noted: Sequence[Mapping]) -> dict:
     return {
         "schema": RECORD_SCHEMA,
         "study": study,
         "key": run_key(inputs),
         "inputs": to_jsonable(dict(inputs)),
+        "warnings": to_jsonable([dict(entry) for entry in noted]),
         "records": to_json(study, records),
     }
 
 
+def warning_entries(noted: Sequence[Warning]) -> list[dict]:
+    """JSON-ready entries ``{"category", "message", "count", "bound"}`` of warning instances, in order.
+
+    ``count`` and ``bound`` are those of an
+    :class:`~iwmlib.indices.IllConditionedWarning` (1 and None for others).
+
+    Parameters
+    ----------
+    noted : sequence of Warning
+        Warning instances (e.g. the ``noted`` list of a :class:`~iwmlib.studies.engine.Context`).
+
+    Returns
+    -------
+    list of dict
+
+    Examples
+    --------
+    >>> warning_entries([RuntimeWarning("m")])
+    [{'category': 'RuntimeWarning', 'message': 'm', 'count': 1, 'bound': None}]
+    """
+    out = []
+    for warning in noted:
+        bound = getattr(warning, "bound", None)
+        out.append(
+            {
+                "category": type(warning).__name__,
+                "message": str(warning),
+                "count": int(getattr(warning, "count", 1)),
+                "bound": float(bound) if bound is not None and math.isfinite(bound) else None,
+            }
+        )
+    return out
+
+
+def as_warning(entry: Mapping[str, Any]) -> Warning:
+    """The warning instance of an entry of :func:`warning_entries` (its category, message, count and bound).
+
+    Parameters
+    ----------
+    entry : mapping
+        ``{"category", "message", "count", "bound"}``; a category other
+        than :class:`~iwmlib.indices.IllConditionedWarning` and
+        :class:`~iwmlib.indices.StateSpaceAccuracyWarning` becomes a
+        ``RuntimeWarning``.
+
+    Returns
+    -------
+    Warning
+
+    Examples
+    --------
+    >>> w = as_warning({"category": "IllConditionedWarning", "message": "m", "count": 2, "bound": 1e-9})
+    >>> type(w).__name__, w.count, w.bound
+    ('IllConditionedWarning', 2, 1e-09)
+    """
+    from ..indices import IllConditionedWarning, StateSpaceAccuracyWarning
+
+    category, message = entry["category"], str(entry["message"])
+    if category == "IllConditionedWarning":
+        bound = entry.get("bound")
+        return IllConditionedWarning(message, int(entry["count"]), math.nan if bound is None else float(bound))
+    known: dict[str, type[Warning]] = {"StateSpaceAccuracyWarning": StateSpaceAccuracyWarning}
+    return known.get(category, RuntimeWarning)(message)
+
+
 def write_run(
-    results_dir: str | os.PathLike, study: str, inputs: Mapping[str, Any], records: Sequence[Mapping]
+    results_dir: str | os.PathLike,
+    study: str,
+    inputs: Mapping[str, Any],
+    records: Sequence[Mapping],
+    noted: Sequence[Mapping] = (),
 ) -> Path:
     """Store a run's records (atomically; not at all if the stored file is already the same).
 
@@ -84,6 +166,9 @@ def write_run(
         The study's records (of :func:`iwmlib.studies.catalogue.run_study`),
         each checked against the study's record type
         (:func:`iwmlib.studies.schema.to_json`).
+    noted : sequence of mapping, optional
+        What the run's own computations warned about, in order
+        (:func:`warning_entries`): a read of the run says it again.
 
     Returns
     -------
@@ -95,7 +180,7 @@ def write_run(
     ValueError
         If a record does not conform to the study's record type (nothing is written).
     """
-    content = _content(study, inputs, records)
+    content = _content(study, inputs, records, noted)
     path = run_path(results_dir, study, content["key"])
     if read_json(path) == json.loads(json.dumps(content)):
         return path
@@ -138,6 +223,58 @@ def read_run(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, An
     except ValueError as exc:
         warnings.warn(f"{run_path(results_dir, study, key)} is not used: {exc}", RuntimeWarning, stacklevel=2)
         return None
+
+
+def read_stored(
+    results_dir: str | os.PathLike, study: str, inputs: Mapping[str, Any]
+) -> tuple[list[AnyRecord], list[dict], bytes] | None:
+    """:func:`read_run` with what the run warned about and the file's bytes: (records, warnings, bytes), or None.
+
+    Parameters
+    ----------
+    results_dir : str or path
+        The results directory.
+    study : str
+        The study's name.
+    inputs : mapping
+        The run's inputs (:func:`iwmlib.studies.engine.run_inputs`).
+
+    Returns
+    -------
+    tuple or None
+        The records (typed), the warning entries (:func:`warning_entries`)
+        and the bytes of the file; None if there is no such run, or its
+        header or records do not match.
+    """
+    key = run_key(inputs)
+    path = run_path(results_dir, study, key)
+    try:
+        raw = path.read_bytes()
+        data = json.loads(raw)
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        return None
+    if not isinstance(data, dict) or not isinstance(data.get("records"), list):
+        return None
+    if not isinstance(data.get("warnings"), list) or not all(_is_entry(e) for e in data["warnings"]):
+        return None
+    expected = {"schema": RECORD_SCHEMA, "study": study, "key": key, "inputs": to_jsonable(dict(inputs))}
+    if any(data.get(name) != value for name, value in json.loads(json.dumps(expected)).items()):
+        return None
+    try:
+        records = from_json(study, data["records"])
+    except ValueError:
+        return None
+    return records, data["warnings"], raw
+
+
+def _is_entry(entry: Any) -> bool:
+    return (
+        isinstance(entry, dict)
+        and isinstance(entry.get("category"), str)
+        and isinstance(entry.get("message"), str)
+        and isinstance(entry.get("count"), int)
+        and (entry.get("bound") is None or isinstance(entry.get("bound"), float))
+    )
 
 
 @dataclass(frozen=True)
