@@ -9,8 +9,8 @@ hold:
 
 * its file's bytes are exactly those a run wrote with this code: their
   SHA-256 is in the run's trust file, made under the same
-  :func:`code_fingerprint` (the sources of :mod:`iwmlib`, the versions of
-  numpy and scipy);
+  :func:`code_fingerprint` (the sources of ``iwmlib`` the studies rest on,
+  the versions of numpy and scipy);
 * every cache file the run (and the studies it depends on) read is
   unchanged: each one's SHA-256, as the run verified it, is in the trust
   file too;
@@ -54,13 +54,20 @@ __all__ = [
 #: Schema of a trust file.
 TRUST_SCHEMA = "iwm-run-trust-1"
 
+#: Modules (besides ``iwmlib/book/``) above the studies, left out of :func:`code_fingerprint`.
+_ABOVE_THE_STUDIES = ("cli.py", "__main__.py")
+
 
 @lru_cache(maxsize=1)
 def code_fingerprint() -> str:
-    """SHA-256 of the :mod:`iwmlib` sources (every ``.py`` file, by relative path) and the numpy and scipy versions.
+    """SHA-256 of the ``iwmlib`` sources a study rests on, and of the numpy and scipy versions.
 
-    Computed once per process: a change of the code in a running process is
-    not seen (restart it).
+    Every ``.py`` file of the package (by relative path) but those of the
+    layers above the studies, whose changes no record can see (the book,
+    ``iwmlib.book``, and the command line; the layers are kept by
+    ``tests/test_layers.py``): editing a page's code keeps its studies'
+    stored runs readable. Computed once per process: a change of the code
+    in a running process is not seen (restart it).
 
     Returns
     -------
@@ -73,12 +80,26 @@ def code_fingerprint() -> str:
     package = Path(__file__).resolve().parent.parent
     digest = hashlib.sha256(f"numpy {numpy.__version__}; scipy {scipy.__version__}\n".encode())
     for path in sorted(package.rglob("*.py")):
-        digest.update(path.relative_to(package).as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
+        relative = path.relative_to(package)
+        if relative.parts[0] == "book" or relative.as_posix() in _ABOVE_THE_STUDIES:
+            continue
+        digest.update(relative.as_posix().encode() + b"\0" + path.read_bytes() + b"\0")
     return digest.hexdigest()
 
 
 def trust_path(results_dir: str | os.PathLike, study: str, key: str) -> Path:
     """The trust file of the stored run ``<results_dir>/<study>/<key>.json``.
+
+    Parameters
+    ----------
+    results_dir : str or path
+        The results directory.
+    study, key : str
+        The run's study and key (:func:`~iwmlib.studies.store.run_key`).
+
+    Returns
+    -------
+    Path
 
     Examples
     --------

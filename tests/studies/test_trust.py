@@ -6,6 +6,7 @@ import dataclasses
 import json
 import shutil
 import warnings
+from pathlib import Path
 
 import pytest
 from study_runs import quick_run, without_times
@@ -97,3 +98,20 @@ def test_what_a_run_noted_is_said_again_by_a_read(quick_studies, tmp_path, monke
 
 def _refusing_run(ctx, dependency):
     raise AssertionError("the study ran")
+
+
+def test_the_fingerprint_sees_the_studies_code_but_not_the_books(tmp_path, monkeypatch):
+    package = tmp_path / "iwmlib"
+    shutil.copytree(Path(trust.__file__).parents[1], package, ignore=shutil.ignore_patterns("__pycache__"))
+    monkeypatch.setattr(trust, "__file__", str(package / "studies" / "trust.py"))
+
+    def fingerprint():
+        trust.code_fingerprint.cache_clear()
+        return trust.code_fingerprint()
+
+    before = fingerprint()
+    (package / "book" / "run.py").write_text((package / "book" / "run.py").read_text() + "\n# a page's code\n")
+    assert fingerprint() == before
+    (package / "studies" / "strut.py").write_text((package / "studies" / "strut.py").read_text() + "\n# a study\n")
+    assert fingerprint() != before
+    trust.code_fingerprint.cache_clear()
