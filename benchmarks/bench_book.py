@@ -4,8 +4,10 @@ Run on demand: ``python benchmarks/bench_book.py`` (what ``make book`` runs,
 ``iwm reproduce --profile full``, but into a fresh temporary results and book
 directory, so nothing of the project's own build is touched or reused).
 Prints one JSON object: ``total_s``, the wall time of each study computed
-before the chapters (``studies``), of each chapter (``chapters``, two run
-side by side) and of the Jupyter Book build (``build_s``), the load average
+before the chapters (``studies``; the phase until the last one,
+``studies_phase_s``, with the chapters that read no study beside it), of
+each chapter (``chapters``, two run side by side; the phase after the
+studies, ``chapters_phase_s``) and of the Jupyter Book build (``build_s``), the load average
 before and after, the CPU count, commit and versions. ``--output FILE`` also
 writes it (``benchmarks/results/book-full.json``). The target of the main job
 is at most 300 s on a 2-core machine once ``.venv`` exists.
@@ -55,7 +57,10 @@ def main(argv=None) -> int:
         "benchmark": "bench_book",
         "profile": args.profile,
         "total_s": total,
-        "studies_phase_s": min((at for at, line in lines if "running (" in line), default=total),
+        # the chapters that read no study run beside the studies: the phase ends with the last study's line
+        "studies_phase_s": max((at for at, line in lines if _STUDY.search(line)), default=total),
+        "chapters_phase_s": marks.get("' edition: ", total)
+        - max((at for at, line in lines if _STUDY.search(line)), default=total),
         "studies": studies,
         "chapters": chapters,
         "build_s": marks.get("book built", total) - marks.get("' edition: ", total),
