@@ -187,6 +187,22 @@ def write_run(
     return atomic_write_json(path, content)
 
 
+def _stored(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, Any]) -> tuple[dict, bytes] | None:
+    """The stored run's content and bytes if its header is exactly that of these inputs, else None."""
+    key = run_key(inputs)
+    try:
+        raw = run_path(results_dir, study, key).read_bytes()
+        data = json.loads(raw)
+    except (FileNotFoundError, UnicodeDecodeError, json.JSONDecodeError):
+        return None
+    if not isinstance(data, dict) or not isinstance(data.get("records"), list):
+        return None
+    expected = {"schema": RECORD_SCHEMA, "study": study, "key": key, "inputs": to_jsonable(dict(inputs))}
+    if any(data.get(name) != value for name, value in json.loads(json.dumps(expected)).items()):
+        return None
+    return data, raw
+
+
 def read_run(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, Any]) -> list[AnyRecord] | None:
     """Records of the run with these inputs, or None if it is not stored (or does not match).
 
@@ -211,17 +227,14 @@ def read_run(results_dir: str | os.PathLike, study: str, inputs: Mapping[str, An
         The records, as :func:`write_run` stored them (typed by the
         study's record type).
     """
-    key = run_key(inputs)
-    data = read_json(run_path(results_dir, study, key))
-    if not isinstance(data, dict) or not isinstance(data.get("records"), list):
-        return None
-    expected = {"schema": RECORD_SCHEMA, "study": study, "key": key, "inputs": to_jsonable(dict(inputs))}
-    if any(data.get(name) != value for name, value in json.loads(json.dumps(expected)).items()):
+    found = _stored(results_dir, study, inputs)
+    if found is None:
         return None
     try:
-        return from_json(study, data["records"])
+        return from_json(study, found[0]["records"])
     except ValueError as exc:
-        warnings.warn(f"{run_path(results_dir, study, key)} is not used: {exc}", RuntimeWarning, stacklevel=2)
+        where = run_path(results_dir, study, run_key(inputs))
+        warnings.warn(f"{where} is not used: {exc}", RuntimeWarning, stacklevel=2)
         return None
 
 
@@ -244,27 +257,19 @@ def read_stored(
     tuple or None
         The records (typed), the warning entries (:func:`warning_entries`)
         and the bytes of the file; None if there is no such run, or its
-        header or records do not match.
+        header, warnings or records do not match (silently: the run is run).
     """
-    key = run_key(inputs)
-    path = run_path(results_dir, study, key)
-    try:
-        raw = path.read_bytes()
-        data = json.loads(raw)
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+    found = _stored(results_dir, study, inputs)
+    if found is None:
         return None
-    if not isinstance(data, dict) or not isinstance(data.get("records"), list):
-        return None
-    if not isinstance(data.get("warnings"), list) or not all(_is_entry(e) for e in data["warnings"]):
-        return None
-    expected = {"schema": RECORD_SCHEMA, "study": study, "key": key, "inputs": to_jsonable(dict(inputs))}
-    if any(data.get(name) != value for name, value in json.loads(json.dumps(expected)).items()):
+    data, raw = found
+    entries = data.get("warnings")
+    if not isinstance(entries, list) or not all(_is_entry(e) for e in entries):
         return None
     try:
-        records = from_json(study, data["records"])
+        return from_json(study, data["records"]), entries, raw
     except ValueError:
         return None
-    return records, data["warnings"], raw
 
 
 def _is_entry(entry: Any) -> bool:
