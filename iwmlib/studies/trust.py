@@ -221,7 +221,7 @@ def store_trusted(
     records: Sequence[AnyRecord],
     noted: Sequence[Warning],
     used: Mapping[str, str],
-) -> tuple[Sequence[AnyRecord], list[Warning], dict[str, str]]:
+) -> tuple[list[AnyRecord], list[Warning], dict[str, str]]:
     """Store a run that ran (:func:`~iwmlib.studies.store.write_run`) and its trust file; as :func:`read_trusted`.
 
     Parameters
@@ -251,7 +251,7 @@ def store_trusted(
         record_trust(results_dir, study, run_key(inputs), path.read_bytes(), used)
     except OSError:
         pass  # the trust file is only a shortcut
-    return records, [as_warning(entry) for entry in entries], dict(used)
+    return list(records), [as_warning(entry) for entry in entries], dict(used)
 
 
 def run_or_read(
