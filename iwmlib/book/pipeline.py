@@ -273,9 +273,8 @@ def compute_studies(
     """
     from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
 
-    from threadpoolctl import threadpool_limits
-
     from ..studies import CATALOGUE, study_closure
+    from .run import one_blas_thread
 
     nodes: dict[str, tuple[str, Any, dict]] = {}  # key -> (study, run, options)
     depends: dict[str, list[str]] = {}
@@ -311,7 +310,7 @@ def compute_studies(
     # one capture for all the threads (warnings' filters are process-wide): the pages explain them; one BLAS
     # thread, as the optimisers and the chapters evaluate (iwmlib.book.run.one_blas_thread): the same bits whatever
     # another thread's optimisation sets meanwhile
-    blas = threadpool_limits(limits=1, user_api="blas")
+    blas = one_blas_thread()
     with warnings.catch_warnings(record=True) as caught, blas, ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         warnings.simplefilter("always")
         while len(done) + len(failed) < len(nodes):

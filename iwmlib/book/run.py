@@ -389,7 +389,7 @@ def check_layouts(layouts: Any) -> tuple[str, ...] | None:
     return tuple(layouts) or None
 
 
-def one_blas_thread() -> None:
+def one_blas_thread():
     """Hold numpy's and scipy's BLAS to one thread in this process, from now on.
 
     The optimisers evaluate in one BLAS thread
@@ -397,10 +397,15 @@ def one_blas_thread() -> None:
     can round differently in the last bit (seen: Jm_H2 of a lightly damped
     design, one unit in the last place), so the pages and the book's study
     runs evaluate as they do, on every machine.
+
+    Returns
+    -------
+    threadpoolctl.threadpool_limits
+        The limit; as a context manager, it restores the previous limits on exit.
     """
     from threadpoolctl import threadpool_limits
 
-    threadpool_limits(limits=1, user_api="blas")
+    return threadpool_limits(limits=1, user_api="blas")
 
 
 def setup(namespace: Mapping[str, Any], check: bool = True, **extra: Any) -> Run:

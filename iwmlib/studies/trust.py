@@ -38,7 +38,7 @@ from ..cache import atomic_write_json, read_json
 from .engine import Context, run_inputs
 from .ledger import content_digest
 from .schema import AnyRecord, StudyRecord
-from .store import as_warning, read_stored, run_key, warning_entries, write_run
+from .store import as_warning, read_stored, run_key, run_path, warning_entries, write_run
 
 __all__ = [
     "TRUST_SCHEMA",
@@ -106,7 +106,7 @@ def trust_path(results_dir: str | os.PathLike, study: str, key: str) -> Path:
     >>> trust_path("results", "bushes", "abc123").as_posix()
     'results/cache/runs/bushes/abc123.json'
     """
-    return Path(results_dir) / "cache" / "runs" / study / f"{key}.json"
+    return run_path(Path(results_dir) / "cache" / "runs", study, key)
 
 
 def record_trust(
