@@ -137,9 +137,15 @@ def _batch_indices(result: Mapping[str, np.ndarray], **flags: np.ndarray | None)
 def _kernels():
     """The compiled loops (:mod:`iwmlib.indices.kernels`), imported at first use: Numba is not loaded
     by code that evaluates no batch (e.g. ``iwm indices``, one design by the exact route)."""
-    from . import kernels
+    global _KERNELS
+    if _KERNELS is None:  # a search calls this a few times per evaluation: the import statement costs more
+        from . import kernels
 
-    return kernels
+        _KERNELS = kernels
+    return _KERNELS
+
+
+_KERNELS = None
 
 
 def routh_stable(den: np.ndarray) -> np.ndarray:
@@ -681,6 +687,27 @@ class BatchEvaluator:
             error_bound=error_bound if self.fallback == "exact" else None,
         )
 
+    def evaluate_admissible(self, values: np.ndarray, noted: list[Warning] | None = None) -> BatchIndices:
+        """Indices of an (N, P) array of element values whose rows are all :meth:`admissible` and share
+        their zeros: as :meth:`__call__`, without checking the values again (a search's call).
+
+        Parameters
+        ----------
+        values : ndarray, shape (N, P)
+            Columns in the order of :attr:`parameter_names`: stiffness
+            [N/m], damping [N s/m], inertance [kg] (or biquadratic
+            coefficients, SI units).
+        noted : list, optional
+            As for :meth:`__call__`.
+
+        Returns
+        -------
+        BatchIndices
+        """
+        if self._rejecting and len(values) <= self.chunk_size:
+            return self._rejecting_chunk(np.asarray(values, dtype=float), noted)
+        return self(values, noted)
+
     def _plan(self, arr: np.ndarray) -> tuple:
         """The monomial columns of each slot and the combined map for the zero pattern of ``arr``'s rows.
 
@@ -709,9 +736,36 @@ class BatchEvaluator:
                 column_of = dict(self._columns_by_slot.get(slot, ()))
                 features += [column_of[name] for name in names]
                 counts.append(len(names))
-            plan = (np.array(features, dtype=np.int64), np.array(counts, dtype=np.int64), tuple(maps))
+            plan = (
+                np.array(features, dtype=np.int64),
+                np.array(counts, dtype=np.int64),
+                tuple(maps),
+                self._fused_inputs(maps[0][1]),
+            )
             self._plans[zeros] = plan
         return plan
+
+    def _fused_inputs(self, columns: Mapping[str, slice]) -> tuple[np.ndarray, np.ndarray] | None:
+        """The blocks of the outputs in the combined map and the Jm factors of each width, for
+        :func:`~iwmlib.indices.kernels.search_indices`; None where it does not apply (the ride
+        indices, or a model without the gap)."""
+        if self.with_ride or tuple(columns) != ("den", "acceleration", "tyre_force", "gap"):
+            return None
+        blocks = np.array([[cols.start, cols.stop] for cols in columns.values()], dtype=np.int64)
+        size = int((blocks[:, 1] - blocks[:, 0]).max()) + 1
+        factors = np.zeros((size, size))
+        for width in range(1, size):
+            factors[width, :width] = self._factors(width)
+        return blocks, factors
+
+    def _factors(self, width: int) -> np.ndarray:
+        """The Jm sum's factor of each of ``width`` coefficients: w_ref to its power, and the sign of j^2."""
+        factors = self._half_factors.get(width)
+        if factors is None:  # s = w_ref * sigma, and the signs of j^2 of the even and odd parts
+            powers = poly.scale(np.ones(width), self._omega_ref)
+            signs = (-1.0) ** (np.arange(width) // 2)
+            factors = self._half_factors[width] = powers * signs
+        return factors
 
     def _rejecting_chunk(self, arr: np.ndarray, noted: list[Warning] | None = None) -> BatchIndices:
         """The indices of valid element values ``arr`` (N, P), N at most :attr:`chunk_size`, for ``"reject"``.
@@ -724,8 +778,28 @@ class BatchEvaluator:
         non-positive H2 norm) goes to the exact route, as in :meth:`__call__`.
         """
         count = len(arr)
-        features, counts, maps = self._plan(arr)
+        features, counts, maps, fused = self._plan(arr)
         outer = _kernels().outer_monomials(arr, features, counts)  # the monomials of each slot, multiplied out
+        if fused is not None:  # J1, J3, Jm (and Jm_H2): what follows, in one compiled call
+            with np.errstate(over="ignore", invalid="ignore"):
+                flat = outer @ maps[0][0]
+            jm_scale = 2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step  # as in _jm
+            values, uncertified, improper = _kernels().search_indices(
+                flat,
+                fused[0],
+                3 if self.with_jm_h2 else 2,
+                fused[1],
+                self._x,
+                self.road.h2_scale,
+                jm_scale,
+                CONVERGED_RTOL,
+            )
+            if improper:  # cannot happen for passive networks
+                raise ArithmeticError("a transfer function is not strictly proper")
+            result = {"J1": values[0], "J3": values[1], "Jm": values[2]}
+            if self.with_jm_h2:
+                result["Jm_H2"] = values[3]
+            return self._checked_chunk(arr, result, uncertified, noted)
         polys: dict[str, np.ndarray] = {}
         with np.errstate(over="ignore", invalid="ignore"):  # a design beyond float range is decided exactly
             for combined, columns in maps:
@@ -750,7 +824,13 @@ class BatchEvaluator:
             certified[uncertified] = False
             h2[uncertified] = np.inf
         result = self._named_indices(h2, certified, polys, den)
-        finite = np.ones(count, dtype=bool)
+        return self._checked_chunk(arr, result, uncertified, noted)
+
+    def _checked_chunk(
+        self, arr: np.ndarray, result: dict[str, np.ndarray], uncertified: np.ndarray, noted: list[Warning] | None
+    ) -> BatchIndices:
+        """The end of :meth:`_rejecting_chunk`: a design left open (not finite, yet certified) goes the exact route."""
+        finite = np.ones(len(arr), dtype=bool)
         for value in result.values():
             finite &= np.isfinite(value)
         uncertain = ~finite & ~uncertified
@@ -759,7 +839,7 @@ class BatchEvaluator:
         return _batch_indices(
             result,
             uncertified=uncertified,
-            ill_conditioned=np.zeros(count, dtype=bool),
+            ill_conditioned=np.zeros(len(arr), dtype=bool),
         )
 
     def _evaluate_chunk(self, by_slot, count: int) -> dict[str, np.ndarray]:
@@ -874,15 +954,7 @@ class BatchEvaluator:
         (measured: Jm off by up to 3e-5 on random inerter designs, against
         1e-11 this way).
         """
-        halves = []
-        for c in (num, den):
-            width = c.shape[-1]
-            factors = self._half_factors.get(width)
-            if factors is None:  # s = w_ref * sigma, and the signs of j^2 of the even and odd parts
-                powers = poly.scale(np.ones(width), self._omega_ref)
-                signs = (-1.0) ** (np.arange(width) // 2)
-                factors = self._half_factors[width] = powers * signs
-            halves.append(_kernels().scaled_halves(c, factors))
+        halves = [_kernels().scaled_halves(c, self._factors(c.shape[-1])) for c in (num, den)]
         total = _kernels().jm_sums(*halves, self._x)
         return np.sqrt(2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step * total)
 

@@ -25,7 +25,7 @@ from llvmlite import ir
 from numba import types
 from numba.extending import intrinsic
 
-__all__ = ["jm_sums", "h2_solve", "routh_stable", "outer_monomials", "scaled_halves"]
+__all__ = ["jm_sums", "h2_solve", "routh_stable", "outer_monomials", "scaled_halves", "search_indices"]
 
 #: Floating-point flags of the Jm loop: reassociation and contraction
 #: (fused multiply-add), so the loops over grid points vectorise. No
@@ -532,3 +532,118 @@ def scaled_halves(coefficients: np.ndarray, factors: np.ndarray) -> np.ndarray: 
         for i in range(width):
             out[d, i % 2, i // 2] = coefficients[d, i] * factors[i]
     return out
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _width(flat: np.ndarray, start: int, stop: int) -> int:  # pragma: no cover - compiled
+    """The columns of ``flat[:, start:stop]`` up to the last one not 0 for every row (at least one): ``poly.trim``."""
+    width = stop - start
+    while width > 1:
+        for d in range(flat.shape[0]):
+            if flat[d, start + width - 1] != 0.0:  # NaN counts as not 0, as in ``ndarray.any``
+                return width
+        width -= 1
+    return width
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def search_indices(
+    flat: np.ndarray,
+    blocks: np.ndarray,
+    h2_outputs: int,
+    factors: np.ndarray,
+    x: np.ndarray,
+    h2_scale: float,
+    jm_scale: float,
+    converged: float,
+) -> tuple[np.ndarray, np.ndarray, int]:  # pragma: no cover - compiled
+    """J1, J3, Jm (and Jm,H2) of a batch from its polynomials' coefficients, in one call.
+
+    The search's evaluation after the product with the combined map
+    (:meth:`iwmlib.indices.batch.BatchEvaluator._rejecting_chunk`), step
+    for step with the same loops (:func:`h2_solve`, :func:`routh_stable`,
+    :func:`scaled_halves`, :func:`jm_sums`) and the same scalar operations
+    in the same order, so the same bits: only the work of numpy between
+    them (trimming, masks, square roots) is done here, at no call's cost.
+
+    Parameters
+    ----------
+    flat : ndarray, shape (N, C)
+        Ascending coefficients of D, the body acceleration's, the tyre
+        force's and the gap's numerator, side by side.
+    blocks : ndarray of int, shape (4, 2)
+        Start and stop columns of each of the four in ``flat``.
+    h2_outputs : int
+        2: the H2 norms of the acceleration and the tyre force; 3: also the gap's (Jm,H2).
+    factors : ndarray, shape (W, W)
+        Row w: the Jm sum's factor of each of w coefficients (``BatchEvaluator._jm``).
+    x : ndarray, shape (K,)
+        The Jm grid, (w / w_ref)^2 [-].
+    h2_scale : float
+        ``Road.h2_scale``: an index is h2_scale times an H2 norm.
+    jm_scale : float
+        2 pi v kappa dw: Jm is the square root of jm_scale times the sum.
+    converged : float
+        Largest last correction of a converged H2 solve (relative).
+
+    Returns
+    -------
+    indices : ndarray, shape (4, N)
+        J1 [m/s^2], J3 [N], Jm [m], Jm,H2 [m] (NaN unless ``h2_outputs`` is
+        3); inf where a design is not certified, NaN where a certified
+        design has a non-positive squared norm (left to the exact route).
+    uncertified : ndarray of bool, shape (N,)
+        Not certified stable by the float Routh test, or an H2 solve that did not converge.
+    improper : int
+        1 if an output is not strictly proper (cannot happen for passive networks), else 0.
+    """
+    count = flat.shape[0]
+    widths = np.empty(4, dtype=np.int64)
+    for b in range(4):
+        widths[b] = _width(flat, blocks[b, 0], blocks[b, 1])
+    n = widths[0] - 1
+    den = np.empty((count, n + 1))
+    for d in range(count):
+        for i in range(n + 1):
+            den[d, i] = flat[d, blocks[0, 0] + i]
+    num = np.zeros((count, h2_outputs, n))
+    improper = 0
+    for o in range(h2_outputs):
+        start, width = blocks[o + 1, 0], widths[o + 1]
+        for d in range(count):
+            for i in range(width):
+                if i < n:
+                    num[d, o, i] = flat[d, start + i]
+                elif flat[d, start + i] != 0.0:
+                    improper = 1
+    out = np.empty((4, count))
+    uncertified = np.empty(count, dtype=np.bool_)
+    if improper:
+        return out, uncertified, improper
+    h2, change, _ = h2_solve(den, num, np.empty((0, n + 1)), np.empty((0, h2_outputs, n)))
+    certified = routh_stable(den)
+    gap = flat[:, blocks[3, 0] : blocks[3, 0] + widths[3]]
+    halves_num = scaled_halves(gap, factors[widths[3], : widths[3]])
+    halves_den = scaled_halves(den, factors[n + 1, : n + 1])
+    total = jm_sums(halves_num, halves_den, x)
+    for d in range(count):
+        bad = not certified[d]
+        for o in range(h2_outputs):
+            if not change[d, o] <= converged:
+                h2[d, o] = np.nan
+            if math.isnan(h2[d, o]):
+                bad = True
+        uncertified[d] = bad
+        nonpositive = False
+        for o in range(h2_outputs):
+            if bad:
+                h2[d, o] = np.inf
+            elif h2[d, o] <= 0.0:
+                nonpositive = True
+        for o in range(h2_outputs):
+            value = np.nan if nonpositive else h2[d, o]
+            out[o if o < 2 else 3, d] = h2_scale * math.sqrt(value)
+        if h2_outputs < 3:
+            out[3, d] = np.nan
+        out[2, d] = np.inf if bad else math.sqrt(jm_scale * total[d])
+    return out, uncertified, 0

@@ -11,7 +11,6 @@ optimisation.
 from __future__ import annotations
 
 import math
-import warnings
 from collections.abc import Mapping, Sequence
 from functools import lru_cache
 from typing import cast
@@ -182,10 +181,12 @@ class _Search:
         return out
 
     def _evaluated(self, values: np.ndarray):
-        """The batch evaluator's indices of admissible rows of one zero pattern, its warnings silenced."""
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)
-            return self.evaluator(values)
+        """The batch evaluator's indices of admissible rows of one zero pattern, its warnings discarded.
+
+        (A design the float route cannot certify is scored as infeasible, and an
+        unstable one has infinite indices: what they warned about is not news here.)
+        """
+        return self.evaluator.evaluate_admissible(values, noted=[])
 
     def _update_best(self, X: np.ndarray, obj: np.ndarray, cons: np.ndarray) -> None:
         ok = ((X >= self.bounds[:, 0]) & (X <= self.bounds[:, 1])).all(axis=1)

@@ -20,12 +20,14 @@ __all__ = ["compile_loops"]
 def compile_loops() -> None:
     """Compile (or load from Numba's cache) the loops of an optimisation, once per process.
 
-    One tiny optimisation: a damper in the strut, J1 with the paper's
-    limits and the strut deflection (J2) held, so that the search's short
-    path, the ride indices' weighted H2 norm, the independent re-evaluation
-    (error bounds, the state-space cross-check) and the differential
-    evolution's draws all run. A damper has no lightly damped mode, so
-    nothing warns.
+    Two tiny optimisations of a damper in the strut: Jm with the paper's
+    limits (the search's compiled evaluation of J1, J3 and Jm,
+    :func:`~iwmlib.indices.kernels.search_indices`), and J1 with the strut
+    deflection (J2) held too (the search's short path with the ride
+    indices' weighted H2 norm), so that these, the independent
+    re-evaluation (error bounds, the state-space cross-check) and the
+    differential evolution's draws all run. A damper has no lightly damped
+    mode, so nothing warns.
 
     Examples
     --------
@@ -34,5 +36,6 @@ def compile_loops() -> None:
     from .problem import Budget, Problem
     from .verify import optimise
 
-    problem = Problem("J1", {"strut": "I-1"}, limit_factors={"J2": 10.0})
-    optimise(problem, budget=Budget(population=2, generations=2, local_evaluations=20, local_starts=1))
+    budget = Budget(population=2, generations=2, local_evaluations=20, local_starts=1)
+    optimise(Problem("Jm", {"strut": "I-1"}), budget=budget)
+    optimise(Problem("J1", {"strut": "I-1"}, limit_factors={"J2": 10.0}), budget=budget)

@@ -217,7 +217,8 @@ def test_reject_fallback_matches_exact_where_certified():
 )
 def test_search_path_of_reject_gives_the_general_paths_bits(layouts, extra):
     """An array given to a "reject" evaluator takes its own short path (BatchEvaluator._rejecting_chunk);
-    a mapping of the same values takes the general one. Every index, flag and design agree to the bit:
+    a mapping of the same values takes the general one. Every index, flag and design agree to the bit
+    (without the ride indices the short path is one compiled call, kernels.search_indices):
     random and corner designs, removed parallel springs (0) in some rows or in all of them, one row,
     with and without Jm_H2 and the ride indices."""
     rng = np.random.default_rng(11)
@@ -247,3 +248,5 @@ def test_search_path_of_reject_gives_the_general_paths_bits(layouts, extra):
             if a is not None:
                 assert a.dtype == b.dtype and np.array_equal(a, b, equal_nan=True), name
     assert len(fast._plans) == (2 if removable else 1)  # the arrays took the short path, once per zero pattern
+    # without the ride indices, the short path's compiled evaluation (kernels.search_indices) gave those bits
+    assert all((plan[3] is None) == bool(extra.get("with_ride")) for plan in fast._plans.values())

@@ -11,7 +11,13 @@ def test_compile_loops_compiles_every_loop_a_search_runs_once_and_quietly():
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # a damper's search warns of nothing
         warm.compile_loops()
-    for loop in (kernels.h2_solve, kernels.jm_sums, kernels.routh_stable, kernels.outer_monomials):
+    for loop in (
+        kernels.h2_solve,
+        kernels.jm_sums,
+        kernels.routh_stable,
+        kernels.outer_monomials,
+        kernels.search_indices,
+    ):
         assert loop.signatures, loop  # compiled (or loaded) for at least one signature
     assert kernels.scaled_halves.signatures and evolution._draw_with.signatures
     assert warm.compile_loops.cache_info().currsize == 1  # a second call does nothing
