@@ -13,7 +13,11 @@ with J3 and Jm held at the default design's):
   (the Routh test, the H2 solve, the Jm sum; measured in this run on the
   coefficients the batch route formed);
 - ``kernel_share``: their ratio, the part of an evaluation that is not
-  Python and numpy calls around them.
+  Python and numpy calls around them;
+- ``numpy_steps_us``: the same evaluation with the steps after the map
+  product done by numpy calls around the loops, as before
+  :func:`iwmlib.indices.kernels.search_indices` (the baseline, measured in
+  this run; the same bits), and ``speedup``: its ratio to ``evaluate_us``.
 
 Each time is the best of 7 repeats of a loop, in one process with one BLAS
 thread, with the machine's load average; ``--output FILE`` also writes the
@@ -48,6 +52,8 @@ def measure(seed: int = 0) -> dict:
     problem = Problem("J1", {"strut": "III-7", "stator_bush": "III-7", "rotor_bush": "III-7"})
     search = _Search(problem)
     evaluator = search.evaluator
+    baseline = _Search(problem)
+    baseline.evaluator._fused_inputs = lambda columns: None  # the numpy steps (BatchEvaluator._rejecting_chunk)
     rng = np.random.default_rng(seed)
     low, high = search.bounds[:, 0], search.bounds[:, 1]
     sizes = {"single": 1, "gradient": 2 * search.dim, "population": 15 * search.dim}
@@ -71,13 +77,19 @@ def measure(seed: int = 0) -> dict:
             h2_squared(num, den)
             evaluator._jm(gap, den)
 
+        fast, slow = search.evaluate(X), baseline.evaluate(X)
+        if not all(np.array_equal(a, b) for a, b in zip(fast, slow)):
+            raise AssertionError("the compiled steps and the numpy steps disagree")
         evaluate_us = _best_us(lambda X=X: search.evaluate(X), number)
         kernels_us = _best_us(kernels, number)
+        numpy_us = _best_us(lambda X=X: baseline.evaluate(X), number)
         out[label] = {
             "points": size,
             "evaluate_us": round(evaluate_us, 1),
             "kernels_us": round(kernels_us, 1),
             "kernel_share": round(kernels_us / evaluate_us, 3),
+            "numpy_steps_us": round(numpy_us, 1),
+            "speedup": round(numpy_us / evaluate_us, 2),
         }
     return {
         "benchmark": "bench_search",
