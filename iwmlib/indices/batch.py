@@ -784,7 +784,7 @@ class BatchEvaluator:
             with np.errstate(over="ignore", invalid="ignore"):
                 flat = outer @ maps[0][0]
             jm_scale = 2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step  # as in _jm
-            values, uncertified, improper = _kernels().search_indices(
+            values, uncertified, improper, open_rows = _kernels().search_indices(
                 flat,
                 fused[0],
                 3 if self.with_jm_h2 else 2,
@@ -799,7 +799,9 @@ class BatchEvaluator:
             result = {"J1": values[0], "J3": values[1], "Jm": values[2]}
             if self.with_jm_h2:
                 result["Jm_H2"] = values[3]
-            return self._checked_chunk(arr, result, uncertified, noted)
+            if open_rows:
+                return self._checked_chunk(arr, result, uncertified, noted)
+            return _batch_indices(result, uncertified=uncertified, ill_conditioned=np.zeros(count, dtype=bool))
         polys: dict[str, np.ndarray] = {}
         with np.errstate(over="ignore", invalid="ignore"):  # a design beyond float range is decided exactly
             for combined, columns in maps:

@@ -556,7 +556,7 @@ def search_indices(
     h2_scale: float,
     jm_scale: float,
     converged: float,
-) -> tuple[np.ndarray, np.ndarray, int]:  # pragma: no cover - compiled
+) -> tuple[np.ndarray, np.ndarray, int, int]:  # pragma: no cover - compiled
     """J1, J3, Jm (and Jm,H2) of a batch from its polynomials' coefficients, in one call.
 
     The search's evaluation after the product with the combined map
@@ -596,6 +596,8 @@ def search_indices(
         Not certified stable by the float Routh test, or an H2 solve that did not converge.
     improper : int
         1 if an output is not strictly proper (cannot happen for passive networks), else 0.
+    open_rows : int
+        How many certified designs have an index that is not finite (for the exact route).
     """
     count = flat.shape[0]
     widths = np.empty(4, dtype=np.int64)
@@ -619,7 +621,7 @@ def search_indices(
     out = np.empty((4, count))
     uncertified = np.empty(count, dtype=np.bool_)
     if improper:
-        return out, uncertified, improper
+        return out, uncertified, improper, 0
     h2, change, _ = h2_solve(den, num, np.empty((0, n + 1)), np.empty((0, h2_outputs, n)))
     certified = routh_stable(den)
     gap = flat[:, blocks[3, 0] : blocks[3, 0] + widths[3]]
@@ -646,4 +648,11 @@ def search_indices(
         if h2_outputs < 3:
             out[3, d] = np.nan
         out[2, d] = np.inf if bad else math.sqrt(jm_scale * total[d])
-    return out, uncertified, 0
+    open_rows = 0
+    for d in range(count):
+        if not uncertified[d]:
+            for o in range(4 if h2_outputs > 2 else 3):
+                if not math.isfinite(out[o, d]):
+                    open_rows += 1
+                    break
+    return out, uncertified, 0, open_rows

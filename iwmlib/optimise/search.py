@@ -189,6 +189,8 @@ class _Search:
         return self.evaluator.evaluate_admissible(values, noted=[])
 
     def _update_best(self, X: np.ndarray, obj: np.ndarray, cons: np.ndarray) -> None:
+        if not obj.size or not obj.min() < self.best_score:  # no candidate here can be better (the usual case)
+            return
         ok = ((X >= self.bounds[:, 0]) & (X <= self.bounds[:, 1])).all(axis=1)
         ok &= (cons <= -FEASIBILITY_MARGIN).all(axis=1) & (obj < _INFEASIBLE)
         if ok.any():
