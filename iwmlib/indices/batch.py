@@ -694,9 +694,8 @@ class BatchEvaluator:
         Parameters
         ----------
         values : ndarray, shape (N, P)
-            Columns in the order of :attr:`parameter_names`: stiffness
-            [N/m], damping [N s/m], inertance [kg] (or biquadratic
-            coefficients, SI units).
+            Rows that :meth:`admissible` accepts, all with the same zero
+            entries (element values [N/m, N s/m, kg], as there).
         noted : list, optional
             As for :meth:`__call__`.
 
