@@ -507,6 +507,28 @@ class BatchEvaluator:
             ok &= is_positive_real_biquadratic(num, den) & biquadratic_in_range(num, den)
         return ok
 
+    def admissible_pattern(self, values: np.ndarray) -> tuple[np.ndarray, bool]:
+        """:meth:`admissible` of each row, and whether every row is 0 in the same columns (a search's check).
+
+        Parameters
+        ----------
+        values : ndarray, shape (N, P)
+            Element values as for :meth:`admissible`.
+
+        Returns
+        -------
+        admissible : ndarray of bool, shape (N,)
+        one_pattern : bool
+            The rows share their zero entries, so they can be evaluated as one batch.
+        """
+        arr = np.atleast_2d(np.asarray(values, dtype=float))
+        if not self._biquadratic_columns and arr.ndim == 2 and arr.shape[1] == len(self.parameter_names):
+            low, high = ELEMENT_RANGE  # element trees: one compiled pass
+            ok, one = _kernels().admissible_elements(np.ascontiguousarray(arr), low, high, self._removable_columns)
+            return ok, bool(one)
+        zeros = arr == 0.0
+        return self.admissible(arr), bool((zeros == zeros[0]).all())
+
     def _column_views(self, arr: np.ndarray) -> dict[str, dict[str, np.ndarray]]:
         """``{slot: {symbol: column of arr}}`` of an (N, P) array of element values (views, no copies)."""
         return {slot: {sym: arr[:, col] for sym, col in cols} for slot, cols in self._columns_by_slot.items()}

@@ -25,7 +25,15 @@ from llvmlite import ir
 from numba import types
 from numba.extending import intrinsic
 
-__all__ = ["jm_sums", "h2_solve", "routh_stable", "outer_monomials", "scaled_halves", "search_indices"]
+__all__ = [
+    "jm_sums",
+    "h2_solve",
+    "routh_stable",
+    "outer_monomials",
+    "scaled_halves",
+    "search_indices",
+    "admissible_elements",
+]
 
 #: Floating-point flags of the Jm loop: reassociation and contraction
 #: (fused multiply-add), so the loops over grid points vectorise. No
@@ -656,3 +664,41 @@ def search_indices(
                     open_rows += 1
                     break
     return out, uncertified, 0, open_rows
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def admissible_elements(
+    values: np.ndarray, low: float, high: float, removable: np.ndarray
+) -> tuple[np.ndarray, bool]:  # pragma: no cover - compiled
+    """Which rows of element values are admissible, and whether all rows have the same zero entries.
+
+    Parameters
+    ----------
+    values : ndarray, shape (N, P)
+        Element values [N/m, N s/m, kg] (element trees only: no biquadratic columns).
+    low, high : float
+        :data:`~iwmlib.quantities.ELEMENT_RANGE`.
+    removable : ndarray of bool, shape (P,)
+        The columns that may be 0 (a removable parallel spring).
+
+    Returns
+    -------
+    admissible : ndarray of bool, shape (N,)
+        Every value of the row within [low, high], or 0 in a removable column
+        (NaN is not): :meth:`iwmlib.indices.BatchEvaluator.admissible`.
+    one_pattern : bool
+        Every row is 0 in the same columns.
+    """
+    count, width = values.shape
+    ok = np.empty(count, dtype=np.bool_)
+    one_pattern = True
+    for d in range(count):
+        row_ok = True
+        for j in range(width):
+            v = values[d, j]
+            if not (low <= v <= high or (removable[j] and v == 0.0)):
+                row_ok = False
+            if d > 0 and (v == 0.0) != (values[0, j] == 0.0):
+                one_pattern = False
+        ok[d] = row_ok
+    return ok, one_pattern

@@ -85,6 +85,10 @@ class _Search:
         fixed = problem.fixed  # the values not searched: a removed parallel spring (0), the parasitic elements
         self.fixed_values = np.array([fixed.get(n, 0.0) if c < 0 else 0.0 for n, c in zip(self.names, self.columns)])
         self.bounds = problem.log_bounds()
+        self._low, self._high = (np.ascontiguousarray(self.bounds[:, i]) for i in (0, 1))
+        from .scoring import scored  # compiled: loaded only by code that optimises
+
+        self._scored = scored
         self.dim = len(variables)
         # element_values: the searched columns (10^x) and the biquadratic slots' columns
         self._searched = np.array([j for j, col in enumerate(self.columns) if col >= 0], dtype=int)
@@ -145,9 +149,11 @@ class _Search:
                 cons = np.log10(np.column_stack([values[i] for i in self.limits]) / self._limit_values)
             else:
                 cons = np.zeros((len(X), 0))
-        obj = np.where(np.isfinite(obj), obj, _INFEASIBLE)
-        cons = np.where(np.isfinite(cons), cons, _INFEASIBLE)
-        self._update_best(X, obj, cons)
+        # non-finite values become _INFEASIBLE (in place); the best point within the bounds that meets every
+        # constraint by the margin (scoring.scored: what np.where and np.argmin over the feasible rows give)
+        best = self._scored(obj, cons, np.ascontiguousarray(X), self._low, self._high, FEASIBILITY_MARGIN, _INFEASIBLE)
+        if best >= 0 and obj[best] < self.best_score:
+            self.best_score, self.best_x = float(obj[best]), X[best].copy()
         return obj, cons
 
     def indices(self, values: np.ndarray) -> dict[str, np.ndarray | None]:
@@ -162,14 +168,13 @@ class _Search:
         in groups of equal zero pattern (the rows at a lower bound of
         :data:`BIQUADRATIC_BOUNDS`, or a fixed parallel spring).
         """
-        admissible = self.evaluator.admissible(values)
-        zeros = values == 0.0
+        admissible, one_pattern = self.evaluator.admissible_pattern(values)
         out: dict[str, np.ndarray | None] = dict.fromkeys(INDEX_NAMES)
-        if admissible.all() and (zeros == zeros[0]).all():  # one group: the usual case, evaluated at once
+        if one_pattern and admissible.all():  # one group: the usual case, evaluated at once
             res = self._evaluated(values)
             out.update((key, getattr(res, key)) for key in self._computed)
             return out
-        patterns, group = np.unique(zeros, axis=0, return_inverse=True)
+        patterns, group = np.unique(values == 0.0, axis=0, return_inverse=True)
         group = np.where(admissible, group.ravel(), -1)
         groups = [rows for g in range(len(patterns)) if len(rows := np.flatnonzero(group == g))]
         out.update((key, np.full(len(values), np.inf)) for key in self._computed)
@@ -187,16 +192,6 @@ class _Search:
         unstable one has infinite indices: what they warned about is not news here.)
         """
         return self.evaluator.evaluate_admissible(values, noted=[])
-
-    def _update_best(self, X: np.ndarray, obj: np.ndarray, cons: np.ndarray) -> None:
-        if not obj.size or not obj.min() < self.best_score:  # no candidate here can be better (the usual case)
-            return
-        ok = ((X >= self.bounds[:, 0]) & (X <= self.bounds[:, 1])).all(axis=1)
-        ok &= (cons <= -FEASIBILITY_MARGIN).all(axis=1) & (obj < _INFEASIBLE)
-        if ok.any():
-            i = int(np.flatnonzero(ok)[np.argmin(obj[ok])])
-            if obj[i] < self.best_score:
-                self.best_score, self.best_x = float(obj[i]), X[i].copy()
 
     def score(self, X: np.ndarray) -> np.ndarray:
         """Feasibility-rule score: objective if feasible, else offset + violation."""

@@ -3,7 +3,7 @@
 import warnings
 
 from iwmlib.indices import kernels
-from iwmlib.optimise import evolution, warm
+from iwmlib.optimise import evolution, scoring, warm
 
 
 def test_compile_loops_compiles_every_loop_a_search_runs_once_and_quietly():
@@ -20,4 +20,5 @@ def test_compile_loops_compiles_every_loop_a_search_runs_once_and_quietly():
     ):
         assert loop.signatures, loop  # compiled (or loaded) for at least one signature
     assert kernels.scaled_halves.signatures and evolution._draw_with.signatures
+    assert kernels.admissible_elements.signatures and scoring.scored.signatures
     assert warm.compile_loops.cache_info().currsize == 1  # a second call does nothing
