@@ -250,3 +250,23 @@ def test_search_path_of_reject_gives_the_general_paths_bits(layouts, extra):
     assert len(fast._plans) == (2 if removable else 1)  # the arrays took the short path, once per zero pattern
     # without the ride indices, the short path's compiled evaluation (kernels.search_indices) gave those bits
     assert all((plan[3] is None) == bool(extra.get("with_ride")) for plan in fast._plans.values())
+
+
+@pytest.mark.parametrize("layouts", [{"strut": "III-1", "rotor_bush": "III-8"}, {"strut": "biquadratic"}])
+def test_admissible_pattern_is_admissible_and_one_zero_pattern(layouts):
+    """The search's check of a batch (one compiled pass for element trees) against admissible() and the
+    zero entries compared by numpy: NaN, inf, zeros in removable and other columns, values out of range."""
+    rng = np.random.default_rng(5)
+    ev = BatchEvaluator(layouts=layouts, fallback="reject")
+    width = len(ev.parameter_names)
+    for rows in (1, 3, 20):
+        for _ in range(60):
+            values = 10 ** rng.uniform(-8, 12, (rows, width))
+            for bad in (0.0, np.nan, np.inf, -1.0):
+                values[rng.random(values.shape) < 0.05] = bad
+            if rng.random() < 0.3:
+                values[:] = values[0]  # every row alike: one zero pattern
+            ok, one = ev.admissible_pattern(values)
+            zeros = values == 0.0
+            assert np.array_equal(ok, ev.admissible(values))
+            assert one == bool((zeros == zeros[0]).all())
