@@ -399,6 +399,7 @@ class BatchEvaluator:
         self.has_gap = "gap" in self._polys
         omega = jm_grid() if jm_omega is None else np.asarray(jm_omega, dtype=float)
         self._jm_step = jm_step(omega)
+        self._jm_scale = 2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step  # Jm = sqrt(this * sum)
         self._jm_omega = omega
         self._omega_ref = float(max(omega.max(), 1.0))
         self._x = (omega / self._omega_ref) ** 2
@@ -804,7 +805,6 @@ class BatchEvaluator:
         if fused is not None:  # J1, J3, Jm (and Jm_H2): what follows, in one compiled call
             with np.errstate(over="ignore", invalid="ignore"):
                 flat = outer @ maps[0][0]
-            jm_scale = 2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step  # as in _jm
             values, uncertified, improper, open_rows = _kernels().search_indices(
                 flat,
                 fused[0],
@@ -812,7 +812,7 @@ class BatchEvaluator:
                 fused[1],
                 self._x,
                 self.road.h2_scale,
-                jm_scale,
+                self._jm_scale,
                 CONVERGED_RTOL,
             )
             if improper:  # cannot happen for passive networks
@@ -979,7 +979,7 @@ class BatchEvaluator:
         """
         halves = [_kernels().scaled_halves(c, self._factors(c.shape[-1])) for c in (num, den)]
         total = _kernels().jm_sums(*halves, self._x)
-        return np.sqrt(2.0 * math.pi * self.road.speed * self.road.kappa * self._jm_step * total)
+        return np.sqrt(self._jm_scale * total)
 
     def _resolve(
         self, rows: np.ndarray, by_slot, result: dict[str, np.ndarray], noted: list[Warning] | None = None
